@@ -27,11 +27,14 @@ def bounds(tris: np.ndarray, pad: float) -> tuple[np.ndarray, float]:
 
 
 def panel(fig, k: int, n: int, label: str, elev: float, azim: float, tris: np.ndarray, cols: np.ndarray,
-          centre: np.ndarray, half: float, alpha: float = 1.0, zoom: float = 1.0):
-    """One 3D view of shaded triangles (plot axes), lit from the camera; returns the axes."""
+          centre: np.ndarray, half: float, alpha: float = 1.0, zoom: float = 1.0, rows: int = 1):
+    """One 3D view of shaded triangles (plot axes), lit from the camera; returns the axes.
+
+    Panel ``k`` of ``n`` laid out in ``rows`` rows.
+    """
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    ax = fig.add_subplot(1, n, k + 1, projection="3d", computed_zorder=False)
+    ax = fig.add_subplot(rows, -(-n // rows), k + 1, projection="3d", computed_zorder=False)
     ax.view_init(elev=elev, azim=azim)
     e, a = np.radians(elev), np.radians(azim)
     light = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])

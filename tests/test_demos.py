@@ -81,6 +81,7 @@ def test_authoring_lowers_the_loss_and_brings_targets_to_their_regions(blocks_re
     assert res.history[-1] < 0.5 * res.history[0]
     assert res.target_distance["palm_center"] < 0.003
     assert res.max_penetration < 0.003
+    assert res.object_in_hand < 0.003
 
 
 def test_contact_and_author_commands(tmp_path):
@@ -102,3 +103,34 @@ def test_contact_and_author_commands(tmp_path):
     no_demo = subprocess.run(DEXFG + ["contact", "--category", "example_blocks"], capture_output=True, text=True,
                              env=env)
     assert no_demo.returncode == 2 and "has no demonstrations" in no_demo.stderr
+
+
+BUILTIN_CATEGORIES = ["camera", "flashlight", "hammer", "key", "knife", "mug", "pen", "phone", "scissors",
+                      "spray_bottle"]
+
+
+@pytest.mark.parametrize("name", BUILTIN_CATEGORIES)
+def test_builtin_demo_touches_its_regions_without_penetrating(name):
+    """Every built-in category ships a demonstration whose targeted segments touch their regions."""
+    import numpy as np
+
+    from dexfg_framework import canonical
+    from dexfg_framework.contact.extract import extract_contact
+
+    reg = get_registry(load_entrypoints=False)
+    cat = reg.category(name)
+    paths = cat.demo_paths()
+    assert paths, f"{name} has no demonstration"
+    demo = load_demo(paths[0], reg, category=cat)
+    assert demo.object.index == 0  # on the template instance
+    maps = extract_contact(demo.object, demo.hand)
+    assert 0.0 <= maps.object_contact.min() and maps.object_contact.max() <= 1.0
+    masks = demo.object.region_masks(maps.object_points)
+    for key, region in demo.spec.targets.items():
+        seg = canonical.SEGMENT_INDEX[key if key in canonical.SEGMENT_INDEX else canonical.ANCHORS[key]]
+        touching = maps.object_in_contact & (maps.object_segment == seg) & masks[region]
+        assert touching.any(), f"{name}: {key} does not touch {region}"
+    depth = -demo.object.signed_distance_exact(demo.hand.points).min()
+    assert depth < 0.0015, f"{name}: the hand is {depth * 1000:.1f} mm inside the object"
+    in_hand = -demo.hand.signed_distance(maps.object_points).min()
+    assert in_hand < 0.0025, f"{name}: the object is {in_hand * 1000:.1f} mm inside the hand"

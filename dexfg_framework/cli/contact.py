@@ -8,8 +8,16 @@ from pathlib import Path
 def add_parser(sub) -> None:
     c = sub.add_parser("contact", help="extract a demonstration's contact maps and render them")
     c.add_argument("--category", help="use this category's first demonstration")
-    c.add_argument("--instance", help="instance to show (default: the demonstration's own)")
+    c.add_argument("--instance", help="carry the contact to this instance by contact diffusion (default: the "
+                                      "demonstration's own)")
     c.add_argument("--demo", help="a demonstration file instead of the category's")
+    c.add_argument("--mesh", help="carry the contact to this mesh file (in the category frame after "
+                                  "--mesh-scale, --mesh-rpy and --mesh-xyz) by contact diffusion")
+    c.add_argument("--mesh-scale", type=float, default=1.0, help="file units to metres (0.001 for mm)")
+    c.add_argument("--mesh-rpy", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("R", "P", "Y"),
+                   help="rotation of the file into the category frame, radians")
+    c.add_argument("--mesh-xyz", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("X", "Y", "Z"),
+                   help="translation of the file into the category frame, metres (after the rotation)")
     c.add_argument("--out", help="PNG to write")
     c.add_argument("--save", help="write the contact maps to this .npz")
     c.add_argument("--json", action="store_true", help="print the per-segment counts as JSON")
@@ -26,6 +34,10 @@ def add_parser(sub) -> None:
     a.add_argument("--seed", type=int, default=0)
     a.add_argument("--render", help="also render the demo's contact maps to this PNG")
     a.set_defaults(func=cmd_author)
+    v = ds.add_parser("show", help="render a demonstration's grasp from six sides")
+    v.add_argument("demo", help="a demonstration file")
+    v.add_argument("--out", required=True, help="PNG to write")
+    v.set_defaults(func=cmd_show)
 
 
 def _demo_for(args):
@@ -51,18 +63,31 @@ def cmd_contact(args) -> int:
     from dexfg_framework.errors import DexfgError
 
     demo = _demo_for(args)
-    if args.instance is not None and demo.category.index_of(args.instance) != demo.object.index:
-        raise DexfgError(f"the demonstration is on {demo.object.name}; carrying it to instance {args.instance} "
-                         "needs the category's correspondence model (contact diffusion), not available yet")
+    if args.out and not args.out.lower().endswith(".png"):
+        raise DexfgError(f"--out {args.out!r}: name the picture *.png")
     maps = extract_contact(demo.object, demo.hand, ContactParams(n_object_points=args.points))
-    summary = {"demo": str(demo.path), "object": demo.object.name, "hand": demo.hand.label, **maps.summary()}
+    obj, hand, how = demo.object, demo.hand, "demonstrated"
+    if args.instance is not None and args.mesh:
+        raise DexfgError("give --instance or --mesh, not both")
+    if args.mesh or (args.instance is not None and demo.category.index_of(args.instance) != demo.object.index):
+        from dexfg_framework.objects.mesh import object_from_file
+        from dexfg_framework.shape.correspond import Correspondence, diffuse_contact
+
+        corr = Correspondence.for_category(demo.category)
+        if args.mesh:
+            obj = object_from_file(args.mesh, demo.category.name, args.mesh_scale, tuple(args.mesh_xyz),
+                                   tuple(args.mesh_rpy))
+        else:
+            obj = demo.category.instance(args.instance)
+        maps = diffuse_contact(maps, demo.object, obj, corr, n_points=args.points)
+        hand, how = None, f"diffused from {demo.object.name}"
+    summary = {"demo": str(demo.path), "object": obj.name, "hand": demo.hand.label, "contact": how,
+               **maps.summary()}
     if args.save:
         maps.save(args.save)
     if args.out:
-        if not args.out.lower().endswith(".png"):
-            raise DexfgError(f"--out {args.out!r}: name the picture *.png")
-        render_contact(maps, demo.object, demo.hand, args.out,
-                       title=f"{demo.object.name}, {demo.spec.description or demo.spec.intent}")
+        render_contact(maps, obj, hand, args.out,
+                       title=f"{obj.name} ({how}), {demo.spec.description or demo.spec.intent}")
     if args.json:
         print(json.dumps(summary, indent=2))
         return 0
@@ -93,13 +118,15 @@ def cmd_author(args) -> int:
     joints = start.hand_model.to_canonical(res.q)
     record = {"steps": cfg.steps, "starts": cfg.starts, "seed": cfg.seed, "loss": round(res.loss, 6),
               "max_penetration_mm": round(res.max_penetration * 1000, 3),
+              "object_in_hand_mm": round(res.object_in_hand * 1000, 3),
               "self_penetration": round(res.self_penetration, 6),
               "worst_target_mm": round(max(res.target_distance.values()) * 1000, 3),
               "start": str(Path(args.start).name)}
     spec = start.spec.model_copy(update={"wrist": WristPose(position=tuple(pos), quaternion_wxyz=tuple(quat)),
                                          "joints": joints, "authoring": record})
     out = save_demo(spec, args.out)
-    print(f"wrote {out}: loss {res.loss:.4f}, deepest penetration {res.max_penetration * 1000:.2f} mm, "
+    print(f"wrote {out}: loss {res.loss:.4f}, deepest penetration {res.max_penetration * 1000:.2f} mm "
+          f"(object into hand {res.object_in_hand * 1000:.2f} mm), "
           f"self-penetration {res.self_penetration:.4f}")
     for k, dist in res.target_distance.items():
         print(f"  {k:<24}-> {start.spec.targets[k]:<12}{dist * 1000:7.2f} mm")
@@ -111,4 +138,18 @@ def cmd_author(args) -> int:
         maps = extract_contact(demo.object, demo.hand)
         render_contact(maps, demo.object, demo.hand, args.render, title=f"{demo.object.name}: {spec.description}")
         print(f"wrote {args.render}")
+    return 0
+
+
+def cmd_show(args) -> int:
+    from dexfg_framework.contact.demo import load_demo
+    from dexfg_framework.contact.render import render_grasp_views
+    from dexfg_framework.errors import DexfgError
+
+    if not args.out.lower().endswith(".png"):
+        raise DexfgError(f"--out {args.out!r}: name the picture *.png")
+    demo = load_demo(args.demo)
+    render_grasp_views(demo.object, demo.hand, args.out,
+                       title=f"{demo.object.name}, {demo.spec.description or demo.spec.intent}")
+    print(f"wrote {args.out}")
     return 0

@@ -5,7 +5,7 @@ The author gives a rough starting pose (wrist and canonical joints) and targets 
 ``index_distal_pad: trigger``; a batch of perturbed starts is optimised with Adam on
 
     sum_targets dist(target, region surface) + w_pen * sum relu(-SDF_O(hand points) - tol)
-    + w_self * self-penetration + w_reg * |q - q_start|_1
+    + w_pen * sum relu(-SDF_H(object points) - tol) + w_self * self-penetration + w_reg * |q - q_start|_1
 
 with joints kept inside their limits, and the best start is kept. The region ``surface`` is the
 whole object (for meshes from files, which have no named regions).
@@ -39,6 +39,9 @@ class AuthorConfig:
     # depth allowed before the penetration term acts: absorbs the grid's interpolation error at
     # edges, which would otherwise hold a touching hand a few millimetres off (like soft skin)
     penetration_tolerance: float = 0.0005
+    # object surface samples tested against the hand's own signed distance: the penetration is
+    # two-sided, so a thin object part (a scissor ring, a key) cannot slip between hand samples
+    object_points: int = 2048
 
 
 @dataclass
@@ -47,6 +50,7 @@ class AuthorResult:
     wrist: torch.Tensor  # (1, 4, 4)
     target_distance: dict[str, float]  # m, per target
     max_penetration: float  # m, deepest hand sample inside the object
+    object_in_hand: float  # m, deepest object sample inside the hand
     self_penetration: float
     loss: float
     history: list[float] = field(default_factory=list)
@@ -123,6 +127,8 @@ def author_grasp(model, obj, targets: dict[str, str], q_start: torch.Tensor, wri
     # a cosine schedule damps Adam's overshoot as the hand settles onto the object
     schedule = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(cfg.steps, 1), eta_min=cfg.lr * 0.05)
     sdf = obj.sdf_grid(cfg.sdf_resolution)
+    X, _ = obj.sample_surface(cfg.object_points, cfg.seed + 11)
+    X = torch.as_tensor(X, dtype=dtype)[None].expand(B, -1, -1)
     history = []
 
     def evaluate(q, r, t):
@@ -139,10 +145,11 @@ def author_grasp(model, obj, targets: dict[str, str], q_start: torch.Tensor, wri
             d = torch.cdist(x, region_pts[None].expand(B, -1, -1)).amin(dim=(1, 2))  # (B,)
             dists.append(d)
         dist = torch.stack(dists, 1)  # (B, targets)
-        pen = torch.relu(-sdf(pts) - cfg.penetration_tolerance)  # (B, P)
+        pen = torch.relu(-sdf(pts) - cfg.penetration_tolerance).sum(1)  # (B,)
+        pen = pen + torch.relu(-model.signed_distance(T, X) - cfg.penetration_tolerance).sum(1)
         self_pen = model.self_penetration(T)
         reg = (q - q0).abs().sum(1)
-        loss = dist.sum(1) + cfg.w_penetration * pen.sum(1) + cfg.w_self * self_pen + cfg.w_regular * reg
+        loss = dist.sum(1) + cfg.w_penetration * pen + cfg.w_self * self_pen + cfg.w_regular * reg
         return loss, dist, pen, self_pen, W
 
     for _ in range(cfg.steps):
@@ -162,6 +169,8 @@ def author_grasp(model, obj, targets: dict[str, str], q_start: torch.Tensor, wri
         T = model.forward_kinematics(q[best:best + 1], W[best:best + 1])
         pts, _ = model.surface_points(T)
         exact = obj.signed_distance_exact(pts[0].numpy())
+        X_full, _ = obj.sample_surface(8192, cfg.seed + 13)
+        in_hand = model.signed_distance(T, torch.as_tensor(X_full, dtype=dtype)[None])[0]
         anchors = model.anchors(T)
         full = {}
         for key, (kind, which), region_pts in goals:
@@ -169,7 +178,8 @@ def author_grasp(model, obj, targets: dict[str, str], q_start: torch.Tensor, wri
                 pts[0, torch.as_tensor(model.surface.segment == canonical.SEGMENT_INDEX[key])]
             full[key] = float(torch.cdist(x, region_pts).min())
     return AuthorResult(q[best:best + 1].detach().clone(), W[best:best + 1].detach().clone(), full,
-                        float(max(0.0, -exact.min())), float(self_pen[best]), float(loss[best]), history)
+                        float(max(0.0, -exact.min())), max(0.0, -float(in_hand.min())), float(self_pen[best]),
+                        float(loss[best]), history)
 
 
 def wrist_to_pose(W: torch.Tensor) -> tuple[list[float], list[float]]:

@@ -24,6 +24,15 @@ def _camera(direction: np.ndarray) -> tuple[float, float]:
     return float(np.degrees(np.arcsin(np.clip(d[2], -1, 1)))), float(np.degrees(np.arctan2(d[1], d[0])))
 
 
+def _fibonacci_directions(n: int) -> np.ndarray:
+    """(n, 3) unit vectors spread evenly over the sphere."""
+    i = np.arange(n) + 0.5
+    z = 1 - 2 * i / n
+    phi = np.pi * (1 + 5 ** 0.5) * i
+    r = np.sqrt(1 - z ** 2)
+    return np.stack([r * np.cos(phi), r * np.sin(phi), z], 1)
+
+
 def _hand_faces(hand):
     cols = np.array([canonical.SEGMENT_COLORS[canonical.SEGMENTS[s]] if s >= 0 else _UNLABELLED
                      for s in hand.triangle_segment])
@@ -31,7 +40,11 @@ def _hand_faces(hand):
 
 
 def render_contact(maps, obj, hand, out: str | Path, title: str = "", size: float = 4.0) -> Path:
-    """Render demo + contact map + knuckle-level map of ``maps`` (ContactMaps) to a PNG."""
+    """Render demo + contact map + knuckle-level map of ``maps`` (ContactMaps) to a PNG.
+
+    With ``hand`` None (maps diffused to another instance, where no hand was posed) the
+    panels are the contact map and the knuckle-level map from the contact side and the far side.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
@@ -41,35 +54,77 @@ def render_contact(maps, obj, hand, out: str | Path, title: str = "", size: floa
     obj_tris = mesh_triangles(obj.mesh)
     centres = obj_tris.mean(1)
     _, nearest = cKDTree(maps.object_points).query(centres)
-    # camera: from the side the contact faces (mean normal of the contact points), a little above
-    if maps.object_in_contact.any():
-        view = maps.object_normals[maps.object_in_contact].mean(0)
-        if np.linalg.norm(view) < 0.3:  # contact all round: look from the hand's side
-            view = maps.hand_points.mean(0) - maps.object_points.mean(0)
-    else:
-        view = np.array([0.0, -1.0, 0.3])
-    view = view / max(np.linalg.norm(view), 1e-9) + np.array([0.0, 0.0, 0.35])
+    # camera: the direction that sees the most contact (contact-weighted facing normals), a little above
+    weight = maps.object_contact if maps.object_in_contact.any() else np.ones(len(maps.object_points))
+    dirs = _fibonacci_directions(64)
+    score = (weight[:, None] * np.clip(maps.object_normals @ dirs.T, 0, None)).sum(0)
+    view = dirs[int(np.argmax(score))] + np.array([0.0, 0.0, 0.2])
     elev, azim = _camera(view)
 
     contact_cols = matplotlib.colormaps["inferno"](0.15 + 0.85 * maps.object_contact[nearest])[:, :3]
     seg = maps.object_segment[nearest]
     knuckle_cols = np.array([canonical.SEGMENT_COLORS[canonical.SEGMENTS[s]] if s >= 0 else _OBJECT for s in seg])
-    hand_tris, hand_cols = _hand_faces(hand) if hand.triangles is not None else (np.zeros((0, 3, 3)), np.zeros((0, 3)))
-
-    scene = np.concatenate([obj_tris, hand_tris])
-    scene_cols = np.concatenate([np.tile(_OBJECT, (len(obj_tris), 1)), hand_cols])
-    c_scene, h_scene = bounds(scene, 1.05)
     c_obj, h_obj = bounds(obj_tris, 1.05)
-    fig = plt.figure(figsize=(3 * size, size + 0.8), dpi=100)
-    # the grasp from 55 degrees round, so the hand does not hide the object
-    panel(fig, 0, 3, "demonstration", max(elev, 20.0), azim - 55.0, scene, scene_cols, c_scene, h_scene, zoom=1.3)
-    panel(fig, 1, 3, "contact map $\\Omega_O$", elev, azim, obj_tris, contact_cols, c_obj, h_obj, zoom=1.3)
-    panel(fig, 2, 3, "knuckle-level contact map", elev, azim, obj_tris, knuckle_cols, c_obj, h_obj, zoom=1.3)
+    if hand is None:
+        fig = plt.figure(figsize=(3 * size, size + 0.8), dpi=100)
+        panel(fig, 0, 3, "contact map $\\Omega_O$", elev, azim, obj_tris, contact_cols, c_obj, h_obj, zoom=1.3)
+        panel(fig, 1, 3, "knuckle-level contact map", elev, azim, obj_tris, knuckle_cols, c_obj, h_obj, zoom=1.3)
+        panel(fig, 2, 3, "knuckle-level, far side", elev, azim + 180.0, obj_tris, knuckle_cols, c_obj, h_obj,
+              zoom=1.3)
+    else:
+        hand_tris, hand_cols = _hand_faces(hand) if hand.triangles is not None else (np.zeros((0, 3, 3)),
+                                                                                     np.zeros((0, 3)))
+        scene = np.concatenate([obj_tris, hand_tris])
+        scene_cols = np.concatenate([np.tile(_OBJECT, (len(obj_tris), 1)), hand_cols])
+        c_scene, h_scene = bounds(scene, 1.05)
+        fig = plt.figure(figsize=(4 * size, size + 0.8), dpi=100)
+        # the grasp from 55 degrees round, so the hand does not hide the object, and from the far side
+        panel(fig, 0, 4, "demonstration", max(elev, 20.0), azim - 55.0, scene, scene_cols, c_scene, h_scene,
+              zoom=1.3)
+        panel(fig, 1, 4, "demonstration, far side", max(elev, 20.0), azim + 125.0, scene, scene_cols, c_scene,
+              h_scene, zoom=1.3)
+        panel(fig, 2, 4, "contact map $\\Omega_O$", elev, azim, obj_tris, contact_cols, c_obj, h_obj, zoom=1.3)
+        panel(fig, 3, 4, "knuckle-level contact map", elev, azim, obj_tris, knuckle_cols, c_obj, h_obj, zoom=1.3)
     counts = maps.segment_counts()
     handles = [Patch(color=canonical.SEGMENT_COLORS[s], label=f"{s} ({n})") for s, n in counts.items()]
     if handles:
-        fig.legend(handles=handles, loc="lower center", ncol=6, fontsize=7, frameon=False)
+        fig.legend(handles=handles, loc="lower center", ncol=8, fontsize=7, frameon=False)
     fig.suptitle(title or f"{obj.name}: {int(maps.object_in_contact.sum())} of {len(maps.object_points)} object "
                  f"points in contact", fontsize=10)
     fig.subplots_adjust(left=0, right=1, top=0.9, bottom=0.12, wspace=0)
+    return save_figure(fig, out, dpi=100)
+
+
+def render_grasp_views(obj, hand, out: str | Path, title: str = "", size: float = 3.2,
+                       views: tuple[tuple[float, float], ...] = ((20, -90), (20, 0), (20, 90), (20, 180), (85, -90),
+                                                                 (-60, -90))) -> Path:
+    """Render the posed hand on the object from several (elevation, azimuth) cameras to one PNG.
+
+    Object frame axes are drawn as plot axes (x right at azimuth -90, z up), so the same
+    views serve every category; the object is drawn half-transparent-grey, the hand in segment colours.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch
+
+    obj_tris = mesh_triangles(obj.mesh)
+    hand_tris, hand_cols = _hand_faces(hand) if hand.triangles is not None else (np.zeros((0, 3, 3)), np.zeros((0, 3)))
+    scene = np.concatenate([obj_tris, hand_tris])
+    cols = np.concatenate([np.tile(_OBJECT, (len(obj_tris), 1)), hand_cols])
+    centre, half = bounds(scene, 1.02)
+    rows = 2 if len(views) > 3 else 1
+    per_row = -(-len(views) // rows)
+    fig = plt.figure(figsize=(per_row * size, rows * size + 0.7), dpi=100)
+    for k, (elev, azim) in enumerate(views):
+        panel(fig, k, len(views), f"elev {elev:.0f}, azim {azim:.0f}", elev, azim, scene, cols, centre, half,
+              zoom=1.25, rows=rows)
+    present = sorted({int(s) for s in np.asarray(hand.triangle_segment) if s >= 0}) if hand.triangles is not None else []
+    handles = [Patch(color=canonical.SEGMENT_COLORS[canonical.SEGMENTS[s]], label=canonical.SEGMENTS[s])
+               for s in present]
+    if handles:
+        fig.legend(handles=handles, loc="lower center", ncol=9, fontsize=6, frameon=False)
+    fig.suptitle(title or obj.name, fontsize=9)
+    fig.subplots_adjust(left=0, right=1, top=0.93, bottom=0.07, wspace=0, hspace=0.05)
     return save_figure(fig, out, dpi=100)

@@ -177,3 +177,23 @@ class ObjectMesh:
     def region_masks(self, points: np.ndarray) -> dict[str, np.ndarray]:
         """name -> (N,) bool: which points lie in each functional region."""
         return {name: r.contains(points) for name, r in self.regions.items()}
+
+
+def object_from_file(path: Path | str, category: str = "", scale: float = 1.0,
+                     xyz: tuple[float, float, float] = (0.0, 0.0, 0.0),
+                     rpy: tuple[float, float, float] = (0.0, 0.0, 0.0), name: str | None = None) -> ObjectMesh:
+    """An ObjectMesh from a mesh file placed into a category's canonical frame.
+
+    ``x_category = R(rpy) (scale * x_file) + xyz`` with R = Rz(yaw) Ry(pitch) Rx(roll), radians
+    (the URDF convention). The file is checked by :func:`load_mesh_file`.
+    """
+    mesh, warnings = load_mesh_file(path, scale)
+    r, p, y = rpy
+    cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
+    T = np.eye(4)
+    T[:3, :3] = np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                          [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                          [-sp, cp * sr, cp * cr]])
+    T[:3, 3] = xyz
+    mesh.apply_transform(T)
+    return ObjectMesh(name or Path(path).stem, mesh, category, -1, warnings=warnings)

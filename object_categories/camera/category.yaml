@@ -13,5 +13,5 @@ split:
   test: [16, 17, 18, 19]
 keypoints: [shutter_top, lens_front_center, grip_front, base_center, top_left_corner]
 regions: [shutter, grip, body, lens, top]
-demos: []
+demos: [demos/use.demo.yaml]
 weights: {}

@@ -13,5 +13,5 @@ split:
   test: [16, 17, 18, 19]
 keypoints: [lens_center, tail_center, switch_top, head_rim_top, head_rim_bottom, barrel_mid_bottom]
 regions: [head, barrel, switch, tail]
-demos: []
+demos: [demos/use.demo.yaml]
 weights: {}

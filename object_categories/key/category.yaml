@@ -13,5 +13,5 @@ split:
   test: [16, 17, 18, 19]
 keypoints: [blade_tip, shoulder_top, bow_end, hole_edge, bow_top_face_center]
 regions: [bow, blade]
-demos: []
+demos: [demos/use.demo.yaml]
 weights: {}

@@ -13,5 +13,5 @@ split:
   test: [16, 17, 18, 19]
 keypoints: [screen_center, back_center, top_edge_center, bottom_edge_center, power_button, camera_bump]
 regions: [screen, back, side_left, side_right, top_edge, bottom_edge]
-demos: []
+demos: [demos/use.demo.yaml]
 weights: {}

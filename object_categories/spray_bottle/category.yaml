@@ -13,5 +13,5 @@ split:
   test: [16, 17, 18, 19]
 keypoints: [nozzle_tip, trigger_tip, trigger_top, head_top, base_center, neck_back, body_front]
 regions: [trigger, head, nozzle, neck, body]
-demos: []
+demos: [demos/use.demo.yaml]
 weights: {}

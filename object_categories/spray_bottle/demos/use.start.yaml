@@ -11,5 +11,5 @@ wrist:
 joints: {index_mcp_flex: 0.35, index_pip_flex: 1.3, index_dip_flex: 0.5, middle_mcp_flex: 0.3, middle_pip_flex: 1.3,
   middle_dip_flex: 0.5, ring_mcp_flex: 0.8, ring_pip_flex: 0.9, ring_dip_flex: 0.5, little_cmc_flex: 0.3, little_mcp_flex: 0.7,
   little_pip_flex: 0.9, little_dip_flex: 0.5, thumb_cmc_rot: 0.5, thumb_cmc_flex: 1.0, thumb_mcp_flex: 0.4, thumb_ip_flex: 0.8}
-targets: {index_distal_pad: trigger, middle_distal_pad: trigger, palm: neck, thumb_distal_pad: neck, ring_distal_pad: neck,
+targets: {index_distal_pad: trigger, middle_distal_pad: trigger, palm: neck, thumb_distal_pad: neck,
   little_distal_pad: body}

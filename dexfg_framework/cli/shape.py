@@ -1,0 +1,96 @@
+"""``dexfg train shape`` (the category shape model) and ``dexfg correspond eval``."""
+from __future__ import annotations
+
+import json
+import shlex
+import sys
+import time
+from pathlib import Path
+
+
+def add_parser(sub) -> None:
+    t = sub.add_parser("train", help="train models")
+    ts = t.add_subparsers(dest="train_command", required=True)
+    s = ts.add_parser("shape", help="train a category's shape model (deep implicit template)")
+    s.add_argument("--category", required=True)
+    s.add_argument("--out", help="weights file (default: the category's weights.shape_model, or "
+                                 "CATEGORY_FOLDER/weights/shape_model.safetensors)")
+    s.add_argument("--steps", type=int, default=None, help="training steps (default 3000)")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--threads", type=int, default=None, help="torch CPU threads")
+    s.add_argument("--checkpoint-every", type=int, default=None)
+    s.add_argument("--no-resume", action="store_true", help="ignore an existing checkpoint and start again")
+    s.add_argument("--force", action="store_true", help="overwrite an existing weights file")
+    s.set_defaults(func=cmd_train_shape)
+
+    c = sub.add_parser("correspond", help="dense shape correspondence")
+    cs = c.add_subparsers(dest="correspond_command", required=True)
+    e = cs.add_parser("eval", help="PCK of keypoint transfer to the held-out test instances, beside a baseline")
+    e.add_argument("--category", required=True)
+    e.add_argument("--weights", help="a shape model file instead of the category's")
+    e.add_argument("--json", action="store_true")
+    e.set_defaults(func=cmd_eval)
+
+
+def cmd_train_shape(args) -> int:
+    import torch
+
+    from dexfg_framework.cli.common import registry
+    from dexfg_framework.errors import DexfgError
+    from dexfg_framework.shape.train import TrainConfig, train_shape_model
+
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    cat = registry("categories").category(args.category)
+    out = Path(args.out) if args.out else (cat.weights_path("shape_model")
+                                           or cat.folder / "weights" / "shape_model.safetensors")
+    if out.suffix != ".safetensors":
+        raise DexfgError(f"--out {out}: name the weights file *.safetensors")
+    if out.exists() and not args.force:
+        raise DexfgError(f"{out} exists; pass --force to train again and overwrite it")
+    kw = {k: v for k, v in (("steps", args.steps), ("seed", args.seed),
+                            ("checkpoint_every", args.checkpoint_every)) if v is not None}
+    cfg = TrainConfig(**kw)
+    t0 = time.perf_counter()
+    last = [0.0]
+
+    def progress(step: int, terms: dict) -> None:
+        now = time.perf_counter()
+        if now - last[0] > 2.0 or step == cfg.steps:
+            last[0] = now
+            rate = step / max(now - t0, 1e-9)
+            print(f"\r{cat.name}: step {step}/{cfg.steps}  sdf L1 {terms['sdf']:.5f}  total {terms['total']:.5f}  "
+                  f"{rate:.1f} steps/s", end="", file=sys.stderr, flush=True)
+
+    command = "dexfg " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+    model = train_shape_model(cat, out, cfg, resume=not args.no_resume, progress=progress, command=command)
+    print(file=sys.stderr)
+    print(f"wrote {out}: {len(model.instances)} training shapes, {cfg.steps} steps, "
+          f"{model.info['train_seconds']} s, final SDF L1 {model.info['final_sdf_l1']} (normalised)")
+    if cat.weights_path("shape_model") is None or cat.weights_path("shape_model").resolve() != out.resolve():
+        print(f"to use it, add to {cat.folder / 'category.yaml'}:  weights: {{shape_model: "
+              f"{out.relative_to(cat.folder) if out.is_relative_to(cat.folder) else out}}}")
+    return 0
+
+
+def cmd_eval(args) -> int:
+    from dexfg_framework.cli.common import registry
+    from dexfg_framework.shape.correspond import Correspondence
+    from dexfg_framework.shape.evaluate import evaluate_keypoints
+    from dexfg_framework.shape.model import ShapeModel
+
+    cat = registry("categories").category(args.category)
+    corr = Correspondence(ShapeModel.load(args.weights)) if args.weights else Correspondence.for_category(cat)
+    res = evaluate_keypoints(cat, corr)
+    if args.json:
+        print(json.dumps(res, indent=2))
+        return 0
+    b = res["baseline"]
+    print(f"{cat.name}: {res['n_keypoints']} keypoints on {len(res['instances'])} test instances "
+          f"({', '.join(res['instances'])})")
+    print(f"  {'method':<28}{'PCK@0.01':>10}{'PCK@0.02':>10}")
+    print(f"  {'template correspondence':<28}{res['pck_0.01']:>10.3f}{res['pck_0.02']:>10.3f}")
+    print(f"  {'bounding-box baseline':<28}{b['pck_0.01']:>10.3f}{b['pck_0.02']:>10.3f}")
+    for k, v in res["per_keypoint"].items():
+        print(f"  {k:<28}mean error {v:.4f} of the diagonal")
+    return 0

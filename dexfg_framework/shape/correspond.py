@@ -1,0 +1,134 @@
+"""Dense correspondence through the category template, and contact diffusion.
+
+A point ``x`` of instance ``i`` maps to template space as ``u = W(x, c_i)``; going back to an
+instance ``j`` means finding the point of ``j``'s surface whose warp lands nearest ``u`` (dense
+surface samples, then a few steps of local refinement on the surface). Contact diffusion
+(the paper's step 4) carries every per-point field of a demonstration's contact maps (contact
+value, knuckle-level segment label, anchor label and distance) from the template instance to
+another instance this way.
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import torch
+from scipy.spatial import cKDTree
+
+from dexfg_framework.errors import DexfgError
+from dexfg_framework.shape.model import ShapeModel
+
+
+class Correspondence:
+    """Correspondence between instances of one category through a trained :class:`ShapeModel`.
+
+    Codes of training instances come from the model; any other instance (a test instance, a
+    mesh from a file already in the category frame) gets one inferred once and kept.
+    """
+
+    def __init__(self, model: ShapeModel, n_candidates: int = 30_000, infer_steps: int = 400, seed: int = 0):
+        self.model = model.eval()
+        self.n_candidates = n_candidates
+        self.infer_steps = infer_steps
+        self.seed = seed
+        self._codes: dict[str, torch.Tensor] = {}
+        self._surface: dict[str, tuple[np.ndarray, np.ndarray, cKDTree]] = {}
+
+    @classmethod
+    def for_category(cls, category, **kw) -> Correspondence:
+        path = category.weights_path("shape_model")
+        if path is None:
+            raise DexfgError(f"category {category.name!r} has no shape model (category.yaml weights.shape_model); "
+                             f"train one with `dexfg train shape --category {category.name}`")
+        return cls(ShapeModel.load(path), **kw)
+
+    def code(self, obj) -> torch.Tensor:
+        """(latent,) the code of an ObjectMesh: its training code, or one inferred from its SDF."""
+        if obj.name in self._codes:
+            return self._codes[obj.name]
+        if obj.name in self.model.instances:
+            c = self.model.codes[self.model.instances.index(obj.name)].detach()
+        else:
+            from dexfg_framework.shape.train import infer_code_for_mesh
+
+            c = infer_code_for_mesh(self.model, obj, steps=self.infer_steps, seed=self.seed)
+        self._codes[obj.name] = c
+        return c
+
+    def to_template(self, obj, points: np.ndarray) -> np.ndarray:
+        """(N, 3) points of ``obj`` (metres) -> (N, 3) template-space points (normalised units)."""
+        code = self.code(obj)
+        x = torch.as_tensor(np.asarray(points), dtype=torch.float32)
+        with torch.no_grad():
+            return self.model.to_template(x, code).numpy()
+
+    def _candidates(self, obj):
+        if obj.name not in self._surface:
+            pts, _ = obj.sample_surface(self.n_candidates, seed=self.seed + 101)
+            u = self.to_template(obj, pts)
+            self._surface[obj.name] = (pts, u, cKDTree(u))
+        return self._surface[obj.name]
+
+    def from_template(self, obj, u: np.ndarray, refine_steps: int = 30) -> np.ndarray:
+        """(N, 3) template-space points -> (N, 3) points on ``obj``'s surface that warp onto them."""
+        pts, _, tree = self._candidates(obj)
+        _, nn = tree.query(np.asarray(u))
+        x = pts[nn]
+        if refine_steps:
+            x = self._refine(obj, x, np.asarray(u), refine_steps)
+        return x
+
+    def _refine(self, obj, x: np.ndarray, u: np.ndarray, steps: int) -> np.ndarray:
+        """Move ``x`` along ``obj``'s surface to bring W(x) closer to ``u`` (projected gradient)."""
+        import trimesh
+
+        code = self.code(obj)
+        target = torch.as_tensor(u, dtype=torch.float32)
+        xt = torch.as_tensor(x, dtype=torch.float32)
+        step = 0.002  # metres per iteration at most
+        best = xt.clone()
+        with torch.no_grad():
+            best_err = (self.model.to_template(xt, code) - target).norm(dim=-1)
+        for _ in range(steps):
+            xt = xt.detach().requires_grad_()
+            err = (self.model.to_template(xt, code) - target).norm(dim=-1)
+            (g,) = torch.autograd.grad(err.sum(), xt)
+            with torch.no_grad():
+                better = err < best_err
+                best[better], best_err[better] = xt[better], err[better]
+                n = g.norm(dim=-1, keepdim=True).clamp_min(1e-9)
+                move = g / n * torch.minimum(err[:, None] * self.model.scale, torch.full_like(n, step))
+                moved = (xt - move).numpy()
+            xt = torch.as_tensor(trimesh.proximity.closest_point(obj.mesh, moved)[0], dtype=torch.float32)
+        with torch.no_grad():
+            err = (self.model.to_template(xt, code) - target).norm(dim=-1)
+            better = err < best_err
+            best[better] = xt[better]
+        return best.numpy().astype(np.float64)
+
+    def map_points(self, src, points: np.ndarray, dst, refine_steps: int = 30) -> np.ndarray:
+        """(N, 3) points of instance ``src`` -> (N, 3) corresponding points on instance ``dst``."""
+        return self.from_template(dst, self.to_template(src, points), refine_steps)
+
+    def nearest_source(self, src, src_points: np.ndarray, dst, dst_points: np.ndarray) -> np.ndarray:
+        """(M,) for each of ``dst_points`` the index of the corresponding one of ``src_points``."""
+        u_src = self.to_template(src, src_points)
+        u_dst = self.to_template(dst, dst_points)
+        return cKDTree(u_src).query(u_dst)[1]
+
+
+def diffuse_contact(maps, src, dst, corr: Correspondence, n_points: int | None = None, seed: int = 0):
+    """Carry ContactMaps made on ``src`` over to instance ``dst`` of the same category.
+
+    ``dst`` is sampled like the source (``n_points`` surface points, default the source's
+    count); each sample takes the contact value, distance, segment and anchor labels of the
+    source point that corresponds to it through the template. Hand-side fields are kept as
+    they are (they describe the demonstrating hand, not the object).
+    """
+    n = n_points or len(maps.object_points)
+    pts, nrm = dst.sample_surface(n, seed)
+    idx = corr.nearest_source(src, maps.object_points, dst, pts)
+    return replace(maps, object_points=pts, object_normals=nrm, object_distance=maps.object_distance[idx],
+                   object_contact=maps.object_contact[idx], object_in_contact=maps.object_in_contact[idx],
+                   object_segment=maps.object_segment[idx], object_anchor=maps.object_anchor[idx],
+                   object_anchor_distance=maps.object_anchor_distance[idx])

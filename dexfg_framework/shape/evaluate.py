@@ -1,0 +1,65 @@
+"""Correspondence evaluation by keypoint transfer (the paper's PCK), with a bounding-box baseline.
+
+Every named keypoint of the template instance is carried to each held-out test instance and
+compared with that instance's own keypoint (known exactly from the generator's parameters).
+PCK@t is the fraction of keypoints closer than ``t`` times the test instance's bounding-box
+diagonal. The baseline maps a keypoint by aligning the two bounding boxes (per-axis scale and
+offset) and taking the nearest surface point of the test instance.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from dexfg_framework.errors import DexfgError
+
+THRESHOLDS = (0.01, 0.02)
+
+
+def bbox_transfer(src, points: np.ndarray, dst, n_candidates: int = 30_000, seed: int = 0) -> np.ndarray:
+    """(N, 3) points of ``src`` -> ``dst`` by matching bounding boxes, then the nearest surface point."""
+    lo_s, hi_s = src.mesh.bounds
+    lo_d, hi_d = dst.mesh.bounds
+    t = (np.asarray(points) - lo_s) / np.maximum(hi_s - lo_s, 1e-9)
+    moved = lo_d + t * (hi_d - lo_d)
+    cand, _ = dst.sample_surface(n_candidates, seed + 101)
+    return cand[cKDTree(cand).query(moved)[1]]
+
+
+def pck_table(errors: np.ndarray, diagonals: np.ndarray) -> dict[str, float]:
+    rel = errors / diagonals
+    return {f"pck_{t}": float((rel < t).mean()) if len(rel) else float("nan") for t in THRESHOLDS}
+
+
+def evaluate_keypoints(category, corr, instances: list[int] | None = None) -> dict:
+    """PCK of keypoint transfer from instance 0 to ``instances`` (default: the test split).
+
+    Returns a JSON-ready dict: ``pck_0.01``, ``pck_0.02``, ``n_keypoints``, ``baseline`` (same
+    keys), ``per_keypoint`` mean relative errors and ``per_instance`` details.
+    """
+    src = category.instance(0)
+    names = [k for k in category.spec.keypoints if k in src.keypoints]
+    if not names:
+        raise DexfgError(f"category {category.name!r} has no keypoints to evaluate")
+    k_src = np.stack([src.keypoints[k] for k in names])
+    idx = category.test_indices if instances is None else instances
+    errs, base_errs, diags, per_instance = [], [], [], []
+    for i in idx:
+        dst = category.instance(i)
+        truth = np.stack([dst.keypoints[k] for k in names])
+        pred = corr.map_points(src, k_src, dst)
+        base = bbox_transfer(src, k_src, dst)
+        e = np.linalg.norm(pred - truth, axis=1)
+        b = np.linalg.norm(base - truth, axis=1)
+        errs.append(e)
+        base_errs.append(b)
+        diags.append(np.full(len(names), dst.diagonal))
+        per_instance.append({"instance": dst.name, "diagonal_m": round(dst.diagonal, 5),
+                             "error_mm": {k: round(float(v) * 1000, 2) for k, v in zip(names, e)},
+                             "baseline_error_mm": {k: round(float(v) * 1000, 2) for k, v in zip(names, b)}})
+    e, b, d = np.concatenate(errs), np.concatenate(base_errs), np.concatenate(diags)
+    rel = (e / d).reshape(len(idx), len(names))
+    return {"category": category.name, "instances": [p["instance"] for p in per_instance],
+            "n_keypoints": int(e.size), **pck_table(e, d), "baseline": {**pck_table(b, d), "n_keypoints": int(b.size)},
+            "per_keypoint": {k: round(float(v), 4) for k, v in zip(names, rel.mean(0))},
+            "per_instance": per_instance}

@@ -1,0 +1,222 @@
+"""Training the category shape model (auto-decoder) and inferring codes for new shapes.
+
+Loss per step, over a batch of training instances and SDF samples of each (normalised units):
+
+    L = mean |clamp(T(W(x, c_i))) - clamp(sdf)|                      reconstruction (L1, DeepSDF)
+      + w_warp  * mean |W(x, c_i) - x|^2                             point-wise warp regulariser
+      + w_pair  * mean relu(|dW(p, p')| / |p - p'| - 1 - eps)^2        point-pair (distortion) regulariser
+      + w_code  * mean |c_i|^2                                       latent prior
+      + w_ident * mean |W(x, c_0) - x|^2                             the template instance stays un-warped
+
+(DIT: Zheng et al., "Deep Implicit Templates for 3D Shape Representation", CVPR 2021.) The
+last term makes the learned template the category's template instance (instance 0, on which
+the demonstrations are made), so contact carried through template space starts undistorted.
+
+Checkpoints are written every ``checkpoint_every`` steps (atomically); a run started again with
+the same configuration resumes from the last one. Batches are drawn from a generator seeded by
+(seed, step), so a resumed run makes exactly the batches an uninterrupted run makes.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import torch
+
+from dexfg_framework.errors import DexfgError
+from dexfg_framework.shape.model import ShapeModel, ShapeModelConfig
+from dexfg_framework.shape.samples import SampleConfig, category_scale, sdf_samples
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    steps: int = 3000
+    instances_per_step: int = 8
+    points_per_instance: int = 2048
+    lr: float = 1e-3
+    lr_codes: float = 2e-3
+    w_warp: float = 0.05
+    w_pair: float = 0.5
+    pair_eps: float = 0.3
+    pair_points: int = 256  # per instance and step
+    w_code: float = 1e-3
+    w_ident: float = 1.0
+    checkpoint_every: int = 250
+    seed: int = 0
+    model: ShapeModelConfig = field(default_factory=ShapeModelConfig)
+    samples: SampleConfig = field(default_factory=SampleConfig)
+
+
+def _config_hash(cfg: TrainConfig, instances: list[str], scale: float) -> str:
+    blob = json.dumps({"cfg": asdict(cfg), "instances": instances, "scale": scale}, sort_keys=True)
+    return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+
+def clamp(x: torch.Tensor, delta: float) -> torch.Tensor:
+    return torch.clamp(x, -delta, delta)
+
+
+def shape_losses(model: ShapeModel, x: torch.Tensor, sdf: torch.Tensor, rows: torch.Tensor, cfg: TrainConfig,
+                 gen: torch.Generator) -> dict[str, torch.Tensor]:
+    """The training loss terms for (I, P, 3) samples ``x`` with (I, P) ``sdf`` of code rows ``rows`` (I,)."""
+    I, P, _ = x.shape
+    codes = model.codes[rows]  # (I, latent)
+    c = codes[:, None].expand(I, P, -1).reshape(I * P, -1)
+    u = model.warp(x.reshape(-1, 3), c)
+    pred = model.template(u).reshape(I, P)
+    delta = model.cfg.clamp
+    terms = {"sdf": (clamp(pred, delta) - clamp(sdf, delta)).abs().mean()}
+    near = (sdf.abs() < delta).reshape(-1)
+    disp = (u - x.reshape(-1, 3)).pow(2).sum(-1)
+    terms["warp"] = disp[near].mean() if near.any() else disp.mean()
+    # point pairs: a near-surface point and a neighbour 1-3 % of the size away
+    k = min(cfg.pair_points, P)
+    p = x[:, :k].reshape(-1, 3)
+    off = torch.randn(p.shape, generator=gen, dtype=p.dtype) * 0.02
+    cp = codes[:, None].expand(I, k, -1).reshape(I * k, -1)
+    du = model.warp(p + off, cp) - u.reshape(I, P, 3)[:, :k].reshape(-1, 3)
+    stretch = du.norm(dim=-1) / off.norm(dim=-1).clamp_min(1e-6)
+    terms["pair"] = torch.relu((stretch - 1.0).abs() - cfg.pair_eps).pow(2).mean()
+    terms["code"] = codes.pow(2).sum(-1).mean()
+    ident = rows == 0
+    if ident.any():
+        d0 = (u.reshape(I, P, 3)[ident] - x[ident]).pow(2).sum(-1)
+        terms["ident"] = d0.mean()
+    else:
+        terms["ident"] = pred.new_zeros(())
+    terms["total"] = (terms["sdf"] + cfg.w_warp * terms["warp"] + cfg.w_pair * terms["pair"]
+                      + cfg.w_code * terms["code"] + cfg.w_ident * terms["ident"])
+    return terms
+
+
+def training_data(category, cfg: TrainConfig) -> tuple[list, float, np.ndarray, np.ndarray]:
+    """The training instances (template first), the category scale and (I, N, 3), (I, N) samples."""
+    idx = category.train_indices
+    if 0 in idx:  # the template instance takes code row 0
+        idx = [0] + [i for i in idx if i != 0]
+    objs = [category.instance(i) for i in idx]
+    scale = category_scale(objs)
+    pts, sdf = zip(*(sdf_samples(o, scale, cfg.samples, seed=cfg.seed) for o in objs))
+    return objs, scale, np.stack(pts), np.stack(sdf)
+
+
+def train_shape_model(category, out: str | Path, cfg: TrainConfig = TrainConfig(), resume: bool = True,
+                      progress: Callable[[int, dict], None] | None = None, command: str = "") -> ShapeModel:
+    """Train ``category``'s shape model and write it to ``out`` (safetensors); returns the model.
+
+    A checkpoint ``out + '.ckpt'`` is kept while training and removed when ``out`` is written.
+    """
+    out = Path(out)
+    ckpt = out.with_name(out.name + ".ckpt")
+    t_data = time.perf_counter()
+    objs, scale, pts, sdf = training_data(category, cfg)
+    if 0 not in category.train_indices:
+        raise DexfgError(f"category {category.name!r}: the template instance 0 is in the test split; "
+                         "it must be a training instance")
+    names = [o.name for o in objs]
+    key = _config_hash(cfg, names, scale)
+    torch.manual_seed(cfg.seed)
+    model = ShapeModel(cfg.model, len(objs), scale, names)
+    net_params = list(model.template.parameters()) + list(model.warp.parameters())
+    opt = torch.optim.Adam([{"params": net_params, "lr": cfg.lr}, {"params": [model.codes], "lr": cfg.lr_codes}])
+    sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=cfg.steps, eta_min=cfg.lr * 0.05)
+    start, elapsed, history = 0, 0.0, []
+    if resume and ckpt.is_file():
+        try:
+            state = torch.load(ckpt, map_location="cpu", weights_only=True)
+        except Exception as e:  # a damaged checkpoint: say so, start again
+            raise DexfgError(f"{ckpt}: cannot read the checkpoint ({type(e).__name__}: {e}); delete it "
+                             "to start again") from None
+        if state.get("config_hash") != key:
+            raise DexfgError(f"{ckpt}: the checkpoint was made with another configuration or data "
+                             f"({state.get('config_hash')} != {key}); delete it or use the same settings")
+        model.load_state_dict(state["model"])
+        opt.load_state_dict(state["optimizer"])
+        sched.load_state_dict(state["scheduler"])
+        start, elapsed, history = int(state["step"]), float(state["elapsed"]), list(state["history"])
+    X = torch.as_tensor(pts)
+    S = torch.as_tensor(sdf)
+    I_all, N = S.shape
+    t0 = time.perf_counter()
+    terms = {}
+    for step in range(start, cfg.steps):
+        gen = torch.Generator().manual_seed(cfg.seed * 1_000_003 + step)
+        k = min(cfg.instances_per_step, I_all)
+        rows = torch.randperm(I_all, generator=gen)[:k]
+        if step % 2 == 0 and not (rows == 0).any():
+            rows[0] = 0  # the template instance is seen every other step
+        cols = torch.randint(0, N, (k, cfg.points_per_instance), generator=gen)
+        x = X[rows[:, None], cols]
+        s = S[rows[:, None], cols]
+        opt.zero_grad(set_to_none=True)
+        terms = shape_losses(model, x, s, rows, cfg, gen)
+        terms["total"].backward()
+        opt.step()
+        sched.step()
+        if step % 10 == 0 or step == cfg.steps - 1:
+            history.append([step, terms["total"].item(), terms["sdf"].item()])
+        done = step + 1
+        if progress:
+            progress(done, {k: float(v) for k, v in terms.items()})
+        if done % cfg.checkpoint_every == 0 and done < cfg.steps:
+            _save_checkpoint(ckpt, model, opt, sched, done, elapsed + time.perf_counter() - t0, history, key)
+    wall = elapsed + time.perf_counter() - t0
+    info = {"category": category.name, "command": command, "seed": cfg.seed, "steps": cfg.steps,
+            "train_seconds": round(wall, 1), "data_seconds": round(t0 - t_data, 1),
+            "final_loss": round(history[-1][1], 6) if history else None,
+            "final_sdf_l1": round(history[-1][2], 6) if history else None,
+            "train_config": asdict(cfg), "torch": torch.__version__, "threads": torch.get_num_threads(),
+            "made": time.strftime("%Y-%m-%d %H:%M:%S"), "history": history[::10]}
+    model.info = info
+    model.save(out)
+    if ckpt.is_file():
+        ckpt.unlink()
+    return model
+
+
+def _save_checkpoint(path: Path, model, opt, sched, step: int, elapsed: float, history, key: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
+    torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
+                "step": step, "elapsed": elapsed, "history": history, "config_hash": key}, tmp)
+    os.replace(tmp, path)
+
+
+def infer_code(model: ShapeModel, points_n: torch.Tensor, sdf_n: torch.Tensor, steps: int = 400,
+               batch: int = 4096, lr: float = 5e-3, w_code: float = 1e-3, seed: int = 0) -> torch.Tensor:
+    """A latent code for a new shape from (N, 3) normalised samples and their (N,) normalised SDF.
+
+    The network stays fixed; the code starts at the mean of the training codes.
+    """
+    gen = torch.Generator().manual_seed(seed)
+    code = model.codes.detach().mean(0).clone().requires_grad_()
+    opt = torch.optim.Adam([code], lr=lr)
+    delta = model.cfg.clamp
+    for p in model.parameters():
+        p.requires_grad_(False)
+    try:
+        for _ in range(steps):
+            idx = torch.randint(0, points_n.shape[0], (min(batch, points_n.shape[0]),), generator=gen)
+            x = points_n[idx]
+            pred = model.sdf_normalised(x, code.expand(x.shape[0], -1))
+            loss = (clamp(pred, delta) - clamp(sdf_n[idx], delta)).abs().mean() + w_code * code.pow(2).sum()
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+    finally:
+        for p in model.parameters():
+            p.requires_grad_(True)
+    return code.detach()
+
+
+def infer_code_for_mesh(model: ShapeModel, obj, steps: int = 400, seed: int = 0) -> torch.Tensor:
+    """A latent code for an ObjectMesh (in the category's canonical frame) not seen in training."""
+    cfg = SampleConfig(n_points=20_000)
+    pts, sdf = sdf_samples(obj, model.scale, cfg, seed=seed)
+    return infer_code(model, torch.as_tensor(pts), torch.as_tensor(sdf), steps=steps, seed=seed)

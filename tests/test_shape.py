@@ -1,0 +1,170 @@
+"""The category shape model: a tiny training run, its files, correspondence and contact diffusion."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import torch
+
+from conftest import ROOT
+from dexfg_framework.errors import DexfgError
+from dexfg_framework.registry import get_registry
+from dexfg_framework.shape.model import ShapeModel, ShapeModelConfig
+from dexfg_framework.shape.samples import SampleConfig, sdf_samples
+from dexfg_framework.shape.train import TrainConfig, train_shape_model
+
+BLOCKS = ROOT / "plugins" / "dexfg-example-category" / "src" / "dexfg_example_category" / "blocks"
+DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
+TINY = TrainConfig(steps=150, instances_per_step=2, points_per_instance=1024, checkpoint_every=50, lr=3e-3,
+                   model=ShapeModelConfig(latent_dim=8, warp_hidden=32, warp_steps=2, template_hidden=64,
+                                          template_layers=3, fourier_bands=1),
+                   samples=SampleConfig(n_points=6000))
+
+
+@pytest.fixture(scope="module")
+def blocks():
+    os.environ["DEXFG_CATEGORY_PATH"] = str(BLOCKS)
+    try:
+        yield get_registry(load_entrypoints=False).category("example_blocks")
+    finally:
+        os.environ.pop("DEXFG_CATEGORY_PATH", None)
+
+
+@pytest.fixture(scope="module")
+def tiny(blocks, tmp_path_factory):
+    out = tmp_path_factory.mktemp("shape") / "blocks.safetensors"
+    model = train_shape_model(blocks, out, TINY)
+    return model, out
+
+
+def test_tiny_training_lowers_the_loss(tiny):
+    model, out = tiny
+    hist = np.array(model.info["history"])
+    assert out.is_file() and not out.with_name(out.name + ".ckpt").exists()
+    assert hist[-1, 2] < 0.5 * hist[0, 2], hist[:, 2]
+
+
+def test_trained_sdf_is_negative_inside_and_positive_outside(tiny, blocks):
+    model, _ = tiny
+    obj = blocks.instance(0)
+    pts, sdf = sdf_samples(obj, model.scale, SampleConfig(n_points=4000), seed=5)
+    with torch.no_grad():
+        pred = model.sdf_normalised(torch.as_tensor(pts), model.codes[0].expand(len(pts), -1)).numpy()
+    inside, outside = sdf < -0.02, sdf > 0.02
+    assert inside.sum() > 50 and outside.sum() > 50
+    assert (pred[inside] < 0).mean() > 0.9
+    assert (pred[outside] > 0).mean() > 0.9
+
+
+def test_the_template_instance_is_barely_warped(tiny, blocks):
+    model, _ = tiny
+    assert model.instances[0] == blocks.instance(0).name
+    pts, _ = blocks.instance(0).sample_surface(1000, 3)
+    with torch.no_grad():
+        u = model.to_template(torch.as_tensor(pts, dtype=torch.float32), model.codes[0]).numpy()
+    drift = np.linalg.norm(u * model.scale - pts, axis=1)
+    assert np.median(drift) < 0.002, np.median(drift)  # metres
+
+
+def test_weights_round_trip(tiny):
+    model, out = tiny
+    again = ShapeModel.load(out)
+    assert again.cfg == model.cfg and again.scale == model.scale and again.instances == model.instances
+    x = torch.rand(50, 3) - 0.5
+    with torch.no_grad():
+        assert torch.equal(model.sdf_normalised(x, model.codes[1].expand(50, -1)),
+                           again.sdf_normalised(x, again.codes[1].expand(50, -1)))
+    assert again.info["steps"] == TINY.steps and again.info["train_seconds"] > 0
+
+
+def test_bad_weight_files_are_refused_clearly(tiny, tmp_path):
+    model, out = tiny
+    with pytest.raises(DexfgError, match="not found"):
+        ShapeModel.load(tmp_path / "missing.safetensors")
+    junk = tmp_path / "junk.safetensors"
+    junk.write_bytes(b"\x00\x01 not safetensors")
+    with pytest.raises(DexfgError, match="not a readable safetensors"):
+        ShapeModel.load(junk)
+    from safetensors.torch import save_file
+
+    other = tmp_path / "other.safetensors"
+    save_file({"codes": torch.zeros(2, 8)}, str(other), metadata={"format": "something-else"})
+    with pytest.raises(DexfgError, match="format"):
+        ShapeModel.load(other)
+    cut = tmp_path / "cut.safetensors"
+    cut.write_bytes(out.read_bytes()[: len(out.read_bytes()) // 2])
+    with pytest.raises(DexfgError, match=str(cut.name)):
+        ShapeModel.load(cut)
+
+
+def test_interrupted_training_resumes_to_the_same_weights(blocks, tmp_path, tiny):
+    model, _ = tiny
+    cfg = replace(TINY, steps=100)
+    out = tmp_path / "resumed.safetensors"
+
+    class Stop(Exception):
+        pass
+
+    def stop_at_60(step, terms):
+        if step == 60:
+            raise Stop
+
+    with pytest.raises(Stop):
+        train_shape_model(blocks, out, cfg, progress=stop_at_60)
+    ckpt = out.with_name(out.name + ".ckpt")
+    assert ckpt.is_file() and not out.exists()  # checkpoint at 50, no half-written final file
+    resumed = train_shape_model(blocks, out, cfg)
+    straight = train_shape_model(blocks, tmp_path / "straight.safetensors", cfg)
+    for (k, a), b in zip(resumed.state_dict().items(), straight.state_dict().values()):
+        assert torch.allclose(a, b, atol=1e-6), k
+
+
+def test_correspondence_maps_the_template_onto_itself_and_diffuses_contact(tiny, blocks):
+    from dexfg_framework.contact.extract import ContactMaps
+    from dexfg_framework.shape.correspond import Correspondence, diffuse_contact
+
+    model, _ = tiny
+    corr = Correspondence(model, n_candidates=5000, infer_steps=50)
+    src, dst = blocks.instance(0), blocks.instance(1)
+    k = np.stack([src.keypoints[n] for n in ("top_center", "base_center")])
+    same = corr.map_points(src, k, src, refine_steps=0)
+    assert np.linalg.norm(same - k, axis=1).max() < 0.004
+    moved = corr.map_points(src, k, dst, refine_steps=5)
+    assert moved[0, 2] > moved[1, 2] + 0.01  # the top stays above the base
+    # a contact map on the top of the source block lands on the top of the target block
+    pts, nrm = src.sample_surface(800, 1)
+    top = pts[:, 2] > pts[:, 2].max() - 1e-4
+    maps = ContactMaps(pts, nrm, np.where(top, 0.0, 0.05), top.astype(float), top, np.where(top, 0, -1),
+                       np.where(top, 34, -1), np.where(top, 0.01, np.inf), np.zeros((1, 3)), np.zeros(1, int),
+                       np.zeros(1), np.zeros(1), np.zeros(1, bool), ["palm_center"], np.zeros((1, 3)))
+    out = diffuse_contact(maps, src, dst, corr, n_points=600, seed=2)
+    assert len(out.object_points) == 600 and out.object_in_contact.any()
+    on_top = out.object_points[:, 2] > out.object_points[:, 2].max() - 0.003
+    assert (on_top[out.object_in_contact]).mean() > 0.9
+    assert (out.object_segment[out.object_in_contact] == 0).all()
+    assert (out.object_contact[~out.object_in_contact] == 0).all()
+
+
+def test_train_and_eval_commands(tmp_path, blocks, tiny):
+    _, weights = tiny
+    env = dict(os.environ, DEXFG_CATEGORY_PATH=str(BLOCKS))
+    r = subprocess.run(DEXFG + ["correspond", "eval", "--category", "example_blocks", "--weights", str(weights),
+                                "--json"], capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    import json
+
+    res = json.loads(r.stdout)
+    assert {"pck_0.01", "pck_0.02", "n_keypoints", "baseline"} <= set(res)
+    assert res["n_keypoints"] == 5 and 0.0 <= res["pck_0.02"] <= 1.0
+    r = subprocess.run(DEXFG + ["correspond", "eval", "--category", "example_blocks"], capture_output=True,
+                       text=True, env=env)
+    assert r.returncode == 2 and "train one with `dexfg train shape" in r.stderr and "Traceback" not in r.stderr
+    existing = tmp_path / "w.safetensors"
+    existing.write_bytes(b"x")
+    r = subprocess.run(DEXFG + ["train", "shape", "--category", "example_blocks", "--out", str(existing)],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode == 2 and "--force" in r.stderr
