@@ -12,6 +12,7 @@ import argparse
 import statistics
 import time
 
+import numpy as np
 import torch
 
 from dexfg_framework.contact.demo import load_demo
@@ -48,6 +49,8 @@ def main() -> None:
     model = ShapeModel(cfg.model, len(objs), scale).to(args.device)
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
     X, S = torch.as_tensor(pts, device=args.device), torch.as_tensor(sdf, device=args.device)
+    boxes = torch.as_tensor(np.stack([o.mesh.bounds for o in objs]) / scale, dtype=torch.float32,
+                            device=args.device)
     gen = torch.Generator().manual_seed(0)
 
     def step():
@@ -55,7 +58,7 @@ def main() -> None:
         cols = torch.randint(0, X.shape[1], (len(rows), cfg.points_per_instance), generator=gen)
         r, c = rows.to(args.device), cols.to(args.device)
         opt.zero_grad()
-        terms = shape_losses(model, X[r[:, None], c], S[r[:, None], c], r, cfg, gen)
+        terms = shape_losses(model, X[r[:, None], c], S[r[:, None], c], r, cfg, gen, boxes)
         terms["total"].backward()
         opt.step()
         if args.device != "cpu":

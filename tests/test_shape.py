@@ -19,7 +19,7 @@ from dexfg_framework.shape.train import TrainConfig, train_shape_model
 
 BLOCKS = ROOT / "plugins" / "dexfg-example-category" / "src" / "dexfg_example_category" / "blocks"
 DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
-TINY = TrainConfig(steps=150, instances_per_step=2, points_per_instance=1024, checkpoint_every=50, lr=3e-3,
+TINY = TrainConfig(steps=300, instances_per_step=2, points_per_instance=1024, checkpoint_every=50, lr=3e-3,
                    model=ShapeModelConfig(latent_dim=8, warp_hidden=32, warp_steps=2, template_hidden=64,
                                           template_layers=3, fourier_bands=1),
                    samples=SampleConfig(n_points=6000))

@@ -15,7 +15,7 @@ def add_parser(sub) -> None:
     s.add_argument("--category", required=True)
     s.add_argument("--out", help="weights file (default: the category's weights.shape_model, or "
                                  "CATEGORY_FOLDER/weights/shape_model.safetensors)")
-    s.add_argument("--steps", type=int, default=None, help="training steps (default 3000)")
+    s.add_argument("--steps", type=int, default=None, help="training steps (default 1500)")
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--threads", type=int, default=None, help="torch CPU threads")
     s.add_argument("--checkpoint-every", type=int, default=None)

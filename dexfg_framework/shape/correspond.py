@@ -19,6 +19,17 @@ from dexfg_framework.errors import DexfgError
 from dexfg_framework.shape.model import ShapeModel
 
 
+def project_to_template(model: ShapeModel, u: torch.Tensor, steps: int = 2) -> torch.Tensor:
+    """(N, 3) template-space points -> the nearby points of the template's zero level set."""
+    for _ in range(steps):
+        u = u.detach().requires_grad_()
+        d = model.template(u)
+        (g,) = torch.autograd.grad(d.sum(), u)
+        with torch.no_grad():
+            u = u - d[:, None] * g / g.pow(2).sum(-1, keepdim=True).clamp_min(1e-8)
+    return u.detach()
+
+
 class Correspondence:
     """Correspondence between instances of one category through a trained :class:`ShapeModel`.
 
@@ -55,12 +66,20 @@ class Correspondence:
         self._codes[obj.name] = c
         return c
 
-    def to_template(self, obj, points: np.ndarray) -> np.ndarray:
-        """(N, 3) points of ``obj`` (metres) -> (N, 3) template-space points (normalised units)."""
+    def to_template(self, obj, points: np.ndarray, project: bool = False) -> np.ndarray:
+        """(N, 3) surface points of ``obj`` (metres) -> (N, 3) template-space points (normalised units).
+
+        With ``project`` the warped points are moved onto the template's zero level set along its
+        gradient (two Newton steps). Off by default: near thin features (a mug's rim) the learned
+        template is not a true distance field and the projection jumps.
+        """
         code = self.code(obj)
         x = torch.as_tensor(np.asarray(points), dtype=torch.float32)
         with torch.no_grad():
-            return self.model.to_template(x, code).numpy()
+            u = self.model.to_template(x, code)
+        if project:
+            u = project_to_template(self.model, u)
+        return u.numpy()
 
     def _candidates(self, obj):
         if obj.name not in self._surface:
@@ -87,11 +106,15 @@ class Correspondence:
         xt = torch.as_tensor(x, dtype=torch.float32)
         step = 0.002  # metres per iteration at most
         best = xt.clone()
+
+        def warped(p):
+            return self.model.to_template(p, code)
+
         with torch.no_grad():
-            best_err = (self.model.to_template(xt, code) - target).norm(dim=-1)
+            best_err = (warped(xt) - target).norm(dim=-1)
         for _ in range(steps):
             xt = xt.detach().requires_grad_()
-            err = (self.model.to_template(xt, code) - target).norm(dim=-1)
+            err = (warped(xt) - target).norm(dim=-1)
             (g,) = torch.autograd.grad(err.sum(), xt)
             with torch.no_grad():
                 better = err < best_err
@@ -101,7 +124,7 @@ class Correspondence:
                 moved = (xt - move).numpy()
             xt = torch.as_tensor(trimesh.proximity.closest_point(obj.mesh, moved)[0], dtype=torch.float32)
         with torch.no_grad():
-            err = (self.model.to_template(xt, code) - target).norm(dim=-1)
+            err = (warped(xt) - target).norm(dim=-1)
             better = err < best_err
             best[better] = xt[better]
         return best.numpy().astype(np.float64)

@@ -80,13 +80,14 @@ class Template(nn.Module):
 
 class Warp(nn.Module):
     """The warp W(x, c): an LSTM cell unrolled ``warp_steps`` times; step k moves
-    ``x_{k+1} = (1 + s_k) x_k + t_k`` with (s_k, t_k) read from the hidden state."""
+    ``x_{k+1} = (1 + s_k) * x_k + t_k`` (per-axis scale s_k, translation t_k, both read from the
+    hidden state), so that a single step can already stretch an instance's box onto the template's."""
 
     def __init__(self, cfg: ShapeModelConfig):
         super().__init__()
         self.steps = cfg.warp_steps
         self.cell = nn.LSTMCell(3 + cfg.latent_dim, cfg.warp_hidden)
-        self.out = nn.Linear(cfg.warp_hidden, 4)
+        self.out = nn.Linear(cfg.warp_hidden, 6)
         nn.init.zeros_(self.out.weight)  # the untrained warp is the identity
         nn.init.zeros_(self.out.bias)
 
@@ -98,7 +99,7 @@ class Warp(nn.Module):
         for _ in range(self.steps):
             h, s = self.cell(torch.cat([x, c], -1), (h, s))
             o = self.out(h)
-            x = x * (1.0 + o[:, :1]) + o[:, 1:]
+            x = x * (1.0 + o[:, :3]) + o[:, 3:]
             steps.append(x)
         return steps if all_steps else x
 

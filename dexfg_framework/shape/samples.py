@@ -18,10 +18,10 @@ from dexfg_framework.objects.mesh import ObjectMesh, cache_dir
 @dataclass(frozen=True)
 class SampleConfig:
     n_points: int = 40_000
-    near_sigma: float = 0.008  # normalised units
-    far_sigma: float = 0.04
+    near_sigma: float = 0.004  # normalised units
+    far_sigma: float = 0.03
     uniform_fraction: float = 0.1
-    surface_fraction: float = 0.1  # points exactly on the surface (SDF 0)
+    surface_fraction: float = 0.2  # points exactly on the surface (SDF 0)
 
 
 def category_scale(meshes: list[ObjectMesh], margin: float = 1.05) -> float:

@@ -3,14 +3,20 @@
 Loss per step, over a batch of training instances and SDF samples of each (normalised units):
 
     L = mean |clamp(T(W(x, c_i))) - clamp(sdf)|                      reconstruction (L1, DeepSDF)
-      + w_warp  * mean |W(x, c_i) - x|^2                             point-wise warp regulariser
+      + w_surf  * mean_{sdf = 0} |T(W(x, c_i))|                      the surface samples, once more
+      + w_warp  * mean |W(x, c_i) - B_i(x)|^2                        point-wise warp regulariser
       + w_pair  * mean relu(|dW(p, p')| / |p - p'| - 1 - eps)^2        point-pair (distortion) regulariser
       + w_code  * mean |c_i|^2                                       latent prior
       + w_ident * mean |W(x, c_0) - x|^2                             the template instance stays un-warped
 
-(DIT: Zheng et al., "Deep Implicit Templates for 3D Shape Representation", CVPR 2021.) The
-last term makes the learned template the category's template instance (instance 0, on which
-the demonstrations are made), so contact carried through template space starts undistorted.
+(DIT: Zheng et al., "Deep Implicit Templates for 3D Shape Representation", CVPR 2021.) Two
+changes to DIT: the point-wise regulariser pulls the warp towards ``B_i``, the map that lays
+instance i's bounding box onto the template instance's (per-axis scale and offset), instead of
+towards the identity, so the learned deformation is the part of the correspondence that box
+alignment cannot explain (among minimal warps, the identity prior lets tall and short mugs slide
+their rims along their walls); and the last term makes the learned template the category's
+template instance (instance 0, on which the demonstrations are made), so contact carried
+through template space starts undistorted.
 
 Checkpoints are written every ``checkpoint_every`` steps (atomically); a run started again with
 the same configuration resumes from the last one. Batches are drawn from a generator seeded by
@@ -36,11 +42,12 @@ from dexfg_framework.shape.samples import SampleConfig, category_scale, sdf_samp
 
 @dataclass(frozen=True)
 class TrainConfig:
-    steps: int = 3000
+    steps: int = 1500
     instances_per_step: int = 8
-    points_per_instance: int = 2048
+    points_per_instance: int = 1536
     lr: float = 1e-3
     lr_codes: float = 2e-3
+    w_surface: float = 1.0
     w_warp: float = 0.05
     w_pair: float = 0.5
     pair_eps: float = 0.3
@@ -63,8 +70,12 @@ def clamp(x: torch.Tensor, delta: float) -> torch.Tensor:
 
 
 def shape_losses(model: ShapeModel, x: torch.Tensor, sdf: torch.Tensor, rows: torch.Tensor, cfg: TrainConfig,
-                 gen: torch.Generator) -> dict[str, torch.Tensor]:
-    """The training loss terms for (I, P, 3) samples ``x`` with (I, P) ``sdf`` of code rows ``rows`` (I,)."""
+                 gen: torch.Generator, boxes: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
+    """The training loss terms for (I, P, 3) samples ``x`` with (I, P) ``sdf`` of code rows ``rows`` (I,).
+
+    ``boxes`` (all codes, 2, 3): each training instance's normalised bounding box (lo, hi),
+    row 0 the template instance's; without it the warp prior is the identity.
+    """
     I, P, _ = x.shape
     codes = model.codes[rows]  # (I, latent)
     c = codes[:, None].expand(I, P, -1).reshape(I * P, -1)
@@ -72,13 +83,16 @@ def shape_losses(model: ShapeModel, x: torch.Tensor, sdf: torch.Tensor, rows: to
     pred = model.template(u).reshape(I, P)
     delta = model.cfg.clamp
     terms = {"sdf": (clamp(pred, delta) - clamp(sdf, delta)).abs().mean()}
+    on = sdf == 0  # samples exactly on the surface: the warped surface must lie on the template's
+    terms["surface"] = pred[on].abs().mean() if on.any() else pred.new_zeros(())
     near = (sdf.abs() < delta).reshape(-1)
-    disp = (u - x.reshape(-1, 3)).pow(2).sum(-1)
+    prior = x if boxes is None else box_align(x, boxes[rows], boxes[0])
+    disp = (u - prior.reshape(-1, 3)).pow(2).sum(-1)
     terms["warp"] = disp[near].mean() if near.any() else disp.mean()
     # point pairs: a near-surface point and a neighbour 1-3 % of the size away
     k = min(cfg.pair_points, P)
     p = x[:, :k].reshape(-1, 3)
-    off = torch.randn(p.shape, generator=gen, dtype=p.dtype) * 0.02
+    off = torch.randn(p.shape, generator=gen, dtype=p.dtype).to(p.device) * 0.02
     cp = codes[:, None].expand(I, k, -1).reshape(I * k, -1)
     du = model.warp(p + off, cp) - u.reshape(I, P, 3)[:, :k].reshape(-1, 3)
     stretch = du.norm(dim=-1) / off.norm(dim=-1).clamp_min(1e-6)
@@ -90,9 +104,16 @@ def shape_losses(model: ShapeModel, x: torch.Tensor, sdf: torch.Tensor, rows: to
         terms["ident"] = d0.mean()
     else:
         terms["ident"] = pred.new_zeros(())
-    terms["total"] = (terms["sdf"] + cfg.w_warp * terms["warp"] + cfg.w_pair * terms["pair"]
+    terms["total"] = (terms["sdf"] + cfg.w_surface * terms["surface"] + cfg.w_warp * terms["warp"] + cfg.w_pair * terms["pair"]
                       + cfg.w_code * terms["code"] + cfg.w_ident * terms["ident"])
     return terms
+
+
+def box_align(x: torch.Tensor, box: torch.Tensor, template_box: torch.Tensor) -> torch.Tensor:
+    """(I, P, 3) points of instances with (I, 2, 3) boxes -> the same points with each box laid onto (2, 3)."""
+    lo, hi = box[:, None, 0], box[:, None, 1]
+    t_lo, t_hi = template_box[0], template_box[1]
+    return t_lo + (x - lo) * (t_hi - t_lo) / (hi - lo).clamp_min(1e-6)
 
 
 def training_data(category, cfg: TrainConfig) -> tuple[list, float, np.ndarray, np.ndarray]:
@@ -142,6 +163,7 @@ def train_shape_model(category, out: str | Path, cfg: TrainConfig = TrainConfig(
         start, elapsed, history = int(state["step"]), float(state["elapsed"]), list(state["history"])
     X = torch.as_tensor(pts)
     S = torch.as_tensor(sdf)
+    boxes = torch.as_tensor(np.stack([o.mesh.bounds for o in objs]) / scale, dtype=torch.float32)
     I_all, N = S.shape
     t0 = time.perf_counter()
     terms = {}
@@ -155,7 +177,7 @@ def train_shape_model(category, out: str | Path, cfg: TrainConfig = TrainConfig(
         x = X[rows[:, None], cols]
         s = S[rows[:, None], cols]
         opt.zero_grad(set_to_none=True)
-        terms = shape_losses(model, x, s, rows, cfg, gen)
+        terms = shape_losses(model, x, s, rows, cfg, gen, boxes)
         terms["total"].backward()
         opt.step()
         sched.step()
@@ -163,7 +185,7 @@ def train_shape_model(category, out: str | Path, cfg: TrainConfig = TrainConfig(
             history.append([step, terms["total"].item(), terms["sdf"].item()])
         done = step + 1
         if progress:
-            progress(done, {k: float(v) for k, v in terms.items()})
+            progress(done, {k: v.item() for k, v in terms.items()})
         if done % cfg.checkpoint_every == 0 and done < cfg.steps:
             _save_checkpoint(ckpt, model, opt, sched, done, elapsed + time.perf_counter() - t0, history, key)
     wall = elapsed + time.perf_counter() - t0
