@@ -128,3 +128,40 @@ def render_grasp_views(obj, hand, out: str | Path, title: str = "", size: float 
     fig.suptitle(title or obj.name, fontsize=9)
     fig.subplots_adjust(left=0, right=1, top=0.93, bottom=0.07, wspace=0, hspace=0.05)
     return save_figure(fig, out, dpi=100)
+
+
+def render_knuckle_maps(items: list[tuple[str, object, object]], out: str | Path, title: str = "",
+                        size: float = 3.2) -> Path:
+    """Knuckle-level contact maps of several objects side by side, seen from one direction.
+
+    ``items``: (label, ContactMaps, ObjectMesh) per panel, the first (the demonstrated one)
+    choosing the camera; used to show a demonstration diffused across a category.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch
+
+    first = items[0][1]
+    weight = first.object_contact if first.object_in_contact.any() else np.ones(len(first.object_points))
+    dirs = _fibonacci_directions(64)
+    score = (weight[:, None] * np.clip(first.object_normals @ dirs.T, 0, None)).sum(0)
+    elev, azim = _camera(dirs[int(np.argmax(score))] + np.array([0.0, 0.0, 0.2]))
+    fig = plt.figure(figsize=(len(items) * size, size + 0.9), dpi=100)
+    present: set[int] = set()
+    for k, (label, maps, obj) in enumerate(items):
+        tris = mesh_triangles(obj.mesh)
+        _, nearest = cKDTree(maps.object_points).query(tris.mean(1))
+        seg = maps.object_segment[nearest]
+        present |= {int(s) for s in np.unique(seg) if s >= 0}
+        cols = np.array([canonical.SEGMENT_COLORS[canonical.SEGMENTS[s]] if s >= 0 else _OBJECT for s in seg])
+        c, h = bounds(tris, 1.05)
+        panel(fig, k, len(items), label, elev, azim, tris, cols, c, h, zoom=1.3)
+    handles = [Patch(color=canonical.SEGMENT_COLORS[canonical.SEGMENTS[s]], label=canonical.SEGMENTS[s])
+               for s in sorted(present)]
+    if handles:
+        fig.legend(handles=handles, loc="lower center", ncol=8, fontsize=7, frameon=False)
+    fig.suptitle(title, fontsize=10)
+    fig.subplots_adjust(left=0, right=1, top=0.88, bottom=0.14, wspace=0)
+    return save_figure(fig, out, dpi=100)

@@ -14,4 +14,4 @@ split:
 keypoints: [base_center, rim_front, rim_back, rim_left, rim_right, handle_outer, handle_upper, handle_lower]
 regions: [handle, body, rim]
 demos: [demos/use.demo.yaml]
-weights: {}
+weights: {shape_model: weights/shape_model.safetensors}

@@ -1,0 +1,199 @@
+"""Human-to-robot hand grasp mapping (the paper's step 3, "Hand Grasp Mapping").
+
+    S(q_h, q) = sum_i || F_i(q_h) - F_i(q) ||        task vectors: fingertip and DIP to the palm origin, cm
+    J(q_h, q) = sum_j | q_h^j - q^j |                 direct joint mapping through the canonical joints
+    E = a1 * S + a2 * J,   a1 = 1, a2 = 5
+
+S is in centimetres, as the paper's contact distances: in metres the task term would be a
+hundredth of the joint term and the mapping would be direct joint mapping alone. E is
+minimised over the robot's actuated joints within their limits with NLopt's SLSQP and analytic
+(autograd) gradients. Both hands are expressed in their palm frames, which are canonical, so the
+wrist pose carries over unchanged (its position scaled with the object for hands that grasp a
+scaled object). The finger-drop rules decide which human finger each robot finger reproduces:
+dropped fingers are left out, and a stand-in finger (a gripper's right finger) plays whichever of
+its candidate fingers touched the object most in the demonstration.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+from dexfg_framework import canonical
+from dexfg_framework.errors import DexfgError
+
+
+@dataclass(frozen=True)
+class MappingConfig:
+    a1: float = 1.0  # task-vector (fingertip / DIP) term, per centimetre (see task_unit)
+    a2: float = 5.0  # direct joint term, per radian
+    max_evaluations: int = 300
+    xtol_rel: float = 1e-6
+    ftol_abs: float = 1e-9
+    smooth: float = 1e-4  # |x| ~ sqrt(x^2 + smooth^2): differentiable at 0
+    task_unit: float = 100.0  # task vectors measured in centimetres
+
+
+@dataclass
+class MappingResult:
+    q: torch.Tensor  # (1, Ja) robot actuated joints
+    cost: float
+    cost_start: float
+    task_term: float
+    joint_term: float
+    evaluations: int
+    seconds: float
+    finger_map: dict[str, str]  # robot finger -> human finger it reproduces
+    status: str = ""
+    history: list[float] = field(default_factory=list)
+
+
+def finger_assignment(robot, finger_contact: dict[str, int] | None = None) -> dict[str, str]:
+    """robot finger -> demonstrated finger it plays, from the hand's finger rules.
+
+    ``finger_contact``: demo contact points per canonical finger (stand-ins pick the largest).
+    """
+    rules = robot.spec.fingers
+    out = {}
+    for f in robot.fingers:
+        if f in rules.drop:
+            continue
+        plays = rules.stand_in.get(f)
+        if plays:
+            counts = finger_contact or {}
+            out[f] = max(plays, key=lambda p: (counts.get(p, 0), -plays.index(p)))
+        else:
+            out[f] = f
+    return out
+
+
+def finger_contact_counts(maps) -> dict[str, int]:
+    """Contact points per canonical finger from ContactMaps' knuckle-level labels."""
+    counts: dict[str, int] = {}
+    for seg, n in maps.segment_counts().items():
+        finger = seg.split("_")[0]
+        if finger in canonical.FINGERS:
+            counts[finger] = counts.get(finger, 0) + n
+    return counts
+
+
+def _rename_finger(joint: str, finger_map_inv: dict[str, str]) -> str | None:
+    """Canonical robot joint -> the human joint it copies (None if its finger plays no one)."""
+    finger, rest = joint.split("_", 1)
+    if finger not in finger_map_inv:
+        return None
+    return f"{finger_map_inv[finger]}_{rest}"
+
+
+def map_grasp(human, q_human: torch.Tensor, robot, finger_map: dict[str, str] | None = None,
+              cfg: MappingConfig = MappingConfig(), object_scale: float | None = None) -> MappingResult:
+    """Map the human hand's (1, Jh) joints onto ``robot`` (HandModel); returns its (1, Ja) joints.
+
+    ``object_scale`` (default the robot's ``object_scale``) scales the human task vectors, as the
+    robot grasps the object scaled by that factor.
+    """
+    import nlopt
+
+    t0 = time.perf_counter()
+    dtype = torch.float64
+    finger_map = finger_map if finger_map is not None else finger_assignment(robot)
+    s = robot.spec.object_scale if object_scale is None else object_scale
+    with torch.no_grad():
+        kp_h = human.keypoints(human.forward_kinematics(q_human.to(dtype)))[0] * s  # (Kh, 3) palm frame
+    h_names = human.keypoint_names
+    pairs = []
+    for k, name in enumerate(robot.keypoint_names):
+        finger, which = name.split("_", 1)
+        src = f"{finger_map[finger]}_{which}" if finger in finger_map else None
+        if src in h_names:
+            pairs.append((k, h_names.index(src)))
+    if not pairs:
+        raise DexfgError(f"hand {robot.name!r}: no fingertip/DIP keypoint to retarget (keypoints "
+                         f"{robot.keypoint_names}, finger map {finger_map})")
+    r_idx = torch.tensor([p[0] for p in pairs])
+    target = -kp_h[[p[1] for p in pairs]]  # F_i: from the keypoint to the palm origin
+
+    human_canon = human.to_canonical(q_human.to(dtype))
+    inv = {r: h for r, h in finger_map.items()}
+    rows, cols_scale, offsets, goals = [], [], [], []
+    names = robot.joint_names
+    for joint, entry in robot.spec.joint_map.items():
+        src = _rename_finger(entry.canonical, inv) if entry.canonical.split("_")[0] in canonical.FINGERS else None
+        if src is None or src not in human_canon:
+            continue
+        rows.append(names.index(joint))
+        cols_scale.append(entry.scale)
+        offsets.append(entry.offset)
+        goals.append(human_canon[src])
+    j_idx = torch.tensor(rows, dtype=torch.long)
+    j_scale = torch.tensor(cols_scale, dtype=dtype)
+    j_off = torch.tensor(offsets, dtype=dtype)
+    j_goal = torch.tensor(goals, dtype=dtype)
+    lo = np.asarray(robot.lower, dtype=np.float64)
+    hi = np.asarray(robot.upper, dtype=np.float64)
+
+    def terms(q: torch.Tensor):
+        T = robot.forward_kinematics(q[None])
+        F = -robot.keypoints(T)[0, r_idx]
+        task = torch.sqrt(((F - target) * cfg.task_unit).pow(2).sum(-1) + cfg.smooth ** 2).sum()
+        if len(rows):
+            full = robot.full_joint_angles(q[None])[0]
+            canon = (full[j_idx] - j_off) / j_scale
+            joint = torch.sqrt((canon - j_goal).pow(2) + cfg.smooth ** 2).sum()
+        else:
+            joint = task.new_zeros(())
+        return task, joint
+
+    history: list[float] = []
+    best = {"f": np.inf, "x": None}
+
+    def objective(x, grad):
+        q = torch.tensor(x, dtype=dtype, requires_grad=True)
+        task, joint = terms(q)
+        e = cfg.a1 * task + cfg.a2 * joint
+        if grad.size > 0:
+            (g,) = torch.autograd.grad(e, q)
+            grad[:] = g.numpy()
+        f = e.item()
+        history.append(f)
+        if f < best["f"] and np.all(x >= lo - 1e-9) and np.all(x <= hi + 1e-9):
+            best["f"], best["x"] = f, np.array(x, dtype=np.float64)
+        return f
+
+    # start: the direct joint mapping (each robot finger copies the human finger it plays), clamped
+    x0 = robot.from_canonical(_start_angles(human_canon, finger_map), dtype)[0].numpy().astype(np.float64)
+    x0 = np.clip(x0, lo, hi)
+    opt = nlopt.opt(nlopt.LD_SLSQP, len(x0))
+    opt.set_lower_bounds(lo)
+    opt.set_upper_bounds(hi)
+    opt.set_min_objective(objective)
+    opt.set_maxeval(cfg.max_evaluations)
+    opt.set_xtol_rel(cfg.xtol_rel)
+    opt.set_ftol_abs(cfg.ftol_abs)
+    start_cost = objective(x0, np.zeros(0))
+    status = "ok"
+    try:
+        opt.optimize(x0)
+        status = {nlopt.SUCCESS: "success", nlopt.FTOL_REACHED: "ftol reached", nlopt.XTOL_REACHED: "xtol reached",
+                  nlopt.MAXEVAL_REACHED: "evaluation limit"}.get(opt.last_optimize_result(), "ok")
+    except (nlopt.RoundoffLimited, RuntimeError, ValueError) as e:  # SLSQP gave up: keep its best point
+        status = f"stopped early ({type(e).__name__})"
+    x = best["x"] if best["x"] is not None else x0
+    with torch.no_grad():
+        task, joint = terms(torch.tensor(x, dtype=dtype))
+    cost = cfg.a1 * float(task) + cfg.a2 * float(joint)
+    return MappingResult(torch.tensor(x, dtype=dtype)[None], cost, start_cost, float(task), float(joint),
+                         len(history), time.perf_counter() - t0, dict(finger_map), status, history)
+
+
+def _start_angles(human_canon: dict[str, float], finger_map: dict[str, str]) -> dict[str, float]:
+    """Canonical angles for the robot's fingers, each copied from the human finger it plays."""
+    out = {}
+    for r, h in finger_map.items():
+        for k, v in human_canon.items():
+            finger, rest = k.split("_", 1)
+            if finger == h:
+                out[f"{r}_{rest}"] = v
+    return out

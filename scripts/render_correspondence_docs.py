@@ -1,0 +1,122 @@
+"""Correspondence figures and tables for docs/correspondence/ (needs the shipped shape models).
+
+    .venv/bin/python scripts/render_correspondence_docs.py [--pck] [--pictures]
+
+--pck: `evaluate_keypoints` (the same as `dexfg correspond eval`) for every built-in category,
+written to docs/correspondence/pck/<name>.json and the table in docs/correspondence/README.md.
+--pictures: each listed demonstration diffused to three held-out instances, and to real scans
+from ../shared/reference/objects/ placed in the category frame (skipped when absent).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+
+from dexfg_framework.contact.demo import load_demo
+from dexfg_framework.contact.extract import extract_contact
+from dexfg_framework.contact.render import render_knuckle_maps
+from dexfg_framework.objects.mesh import object_from_file
+from dexfg_framework.registry import get_registry
+from dexfg_framework.shape.correspond import Correspondence, diffuse_contact
+from dexfg_framework.shape.evaluate import evaluate_keypoints
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "docs" / "correspondence"
+SCANS = ROOT.parent / "shared" / "reference" / "objects"
+PICTURE_CATEGORIES = ["mug", "spray_bottle", "knife", "pen"]
+#: real scans placed into a category frame: (category, file, xyz, rpy)
+REAL = [("mug", "mug/ocrtoc_mug.ply", (0.0, 0.0, 0.0407), (0.0, 0.0, math.pi)),
+        ("pen", "pen/ocrtoc_black_marker.ply", (0.0, 0.0, 0.0), (0.0, 0.0, math.pi))]
+
+
+def pck(reg) -> None:
+    rows, results = [], {}
+    for name, cat in sorted(reg.categories().items()):
+        if cat.weights_path("shape_model") is None:
+            continue
+        cached = OUT / "pck" / f"{name}.json"  # written by `dexfg correspond eval --json` (reused if newer)
+        if cached.is_file() and cached.stat().st_mtime > cat.weights_path("shape_model").stat().st_mtime:
+            res = json.loads(cached.read_text())
+        else:
+            res = evaluate_keypoints(cat, Correspondence.for_category(cat))
+            cached.parent.mkdir(parents=True, exist_ok=True)
+            cached.write_text(json.dumps(res, indent=1))
+        results[name] = res
+        b = res["baseline"]
+        rows.append(f"| {name} | {res['n_keypoints']} | {res['pck_0.01']:.3f} | {res['pck_0.02']:.3f} | "
+                    f"{b['pck_0.01']:.3f} | {b['pck_0.02']:.3f} |")
+        print(rows[-1], flush=True)
+    n = [r for r in results.values()]
+    mean = lambda key, base=False: sum((r["baseline"] if base else r)[key] for r in n) / max(len(n), 1)  # noqa: E731
+    rows.append(f"| **mean** | | **{mean('pck_0.01'):.3f}** | **{mean('pck_0.02'):.3f}** | "
+                f"{mean('pck_0.01', True):.3f} | {mean('pck_0.02', True):.3f} |")
+    text = ["# Dense correspondence: keypoint transfer (PCK)", "",
+            "Keypoints of each category's template instance carried to its four held-out test instances",
+            "(codes inferred from the test meshes with the network fixed), `dexfg correspond eval` on the",
+            "shipped shape models. PCK@t: fraction of keypoints within t x the test instance's bounding-box",
+            "diagonal. Baseline: lay the template's bounding box onto the test instance's, take the nearest",
+            "surface point. The paper reports over 0.34 / 0.64 on its four categories.", "",
+            "| category | keypoints | PCK@0.01 | PCK@0.02 | baseline @0.01 | baseline @0.02 |",
+            "|---|---|---|---|---|---|", *rows, "", "Per-keypoint and per-instance errors: `pck/<category>.json`.", ""]
+    readme = OUT / "README.md"
+    old = readme.read_text() if readme.exists() else ""
+    keep = old[old.index("## Contact diffusion"):] if "## Contact diffusion" in old else ""
+    readme.write_text("\n".join(text) + ("\n" + keep if keep else ""))
+
+
+def pictures(reg) -> None:
+    lines = ["## Contact diffusion", "",
+             "Each demonstration's knuckle-level contact map (left) carried to other instances through the",
+             "template (`diffuse_contact`, as `dexfg contact --category C --instance I`).", ""]
+    for name in PICTURE_CATEGORIES:
+        cat = reg.category(name)
+        corr = Correspondence.for_category(cat)
+        demo = load_demo(cat.demo_paths()[0], reg, category=cat)
+        maps = extract_contact(demo.object, demo.hand)
+        items = [(f"{demo.object.name} (demonstration)", maps, demo.object)]
+        for i in cat.test_indices[:3]:
+            obj = cat.instance(i)
+            items.append((f"{obj.name} (held out)", diffuse_contact(maps, demo.object, obj, corr), obj))
+        png = OUT / f"{name}_diffused.png"
+        render_knuckle_maps(items, png, f"{name}: {demo.spec.description}")
+        lines.append(f"![]({png.name})")
+        print(f"wrote {png}", flush=True)
+    for name, rel, xyz, rpy in REAL:
+        if not (SCANS / rel).is_file():
+            print(f"skipped {rel}: ../shared/reference is absent")
+            continue
+        cat = reg.category(name)
+        corr = Correspondence.for_category(cat)
+        demo = load_demo(cat.demo_paths()[0], reg, category=cat)
+        maps = extract_contact(demo.object, demo.hand)
+        scan = object_from_file(SCANS / rel, name, 1.0, xyz, rpy)
+        items = [(f"{demo.object.name} (demonstration)", maps, demo.object),
+                 (f"{scan.name} (real scan)", diffuse_contact(maps, demo.object, scan, corr), scan)]
+        png = OUT / f"{name}_to_{scan.name}.png"
+        render_knuckle_maps(items, png, f"{name} demonstration diffused to a real scan ({rel}, "
+                                        f"rpy {tuple(round(a, 3) for a in rpy)}, xyz {xyz})")
+        lines.append(f"![]({png.name})")
+        print(f"wrote {png}", flush=True)
+    readme = OUT / "README.md"
+    old = readme.read_text() if readme.exists() else ""
+    head = old[:old.index("## Contact diffusion")] if "## Contact diffusion" in old else old
+    readme.write_text(head + "\n".join(lines) + "\n")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--pck", action="store_true")
+    ap.add_argument("--pictures", action="store_true")
+    args = ap.parse_args()
+    OUT.mkdir(parents=True, exist_ok=True)
+    reg = get_registry(load_entrypoints=False)
+    if args.pck:
+        pck(reg)
+    if args.pictures:
+        pictures(reg)
+
+
+if __name__ == "__main__":
+    main()
