@@ -1,0 +1,136 @@
+"""The paper's functional grasp losses (step 5), for any hand, batched over B grasps.
+
+    L = L_C + L_A + L_G + L_IP + L_SP
+
+* L_C, contact consistency: |Omega_O - Omega_O^| (object contact map from the hand's signed
+  distance at the object samples) + |Omega_M - Omega_M^| (hand contact map from the object's SDF
+  at the hand samples, compared per segment with the demonstrating hand's) + lambda1 * sum_i
+  dis(M^i, O^{M^i}) (each hand segment to the object region its demo counterpart touched)
+  - lambda2 * sum_i sum_{j != i} min(dis(M^i, O^{M^j}), d1) (other segments' regions repel,
+  truncated at d1; the paper prints max, which would have no gradient below d1).
+* L_A, anchors: sum_i [dis(A^i, O^{A^i}) > d2] * dis(A^i, O^{A^i}).
+* L_G, gesture: lambda3 |q - q^|_1 + lambda4 |t - t^|_1 + lambda5 D(R, R^) (quaternion distance).
+* L_IP, interpenetration: lambda6 * sum relu(-SDF_hand(object samples)); also (an addition,
+  switchable) the hand samples inside the object from its SDF grid, so thin parts cannot slip
+  between object samples.
+* L_SP, self-penetration: lambda7 * the hand model's self-penetration.
+
+Lengths are in centimetres inside the losses, as the paper's thresholds (d1 = 2.5 cm, d2 = 1 cm)
+and contact map (sigmoid of 2d, d in cm). Every term can be switched off by a zero weight.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+
+CM = 100.0  # metres -> centimetres
+
+
+def rotation_angle(R1: torch.Tensor, R2: torch.Tensor, eps: float = 1e-6) -> torch.Tensor:
+    """(B, 3, 3) x 2 -> (B,) angle of R1^T R2, radians: the quaternion distance 2 arccos |<q1, q2>|,
+    computed with atan2 so its gradient stays finite at and near zero."""
+    Rr = R1.transpose(-1, -2) @ R2
+    c = (Rr.diagonal(dim1=-2, dim2=-1).sum(-1) - 1.0) / 2.0
+    v = torch.stack([Rr[:, 2, 1] - Rr[:, 1, 2], Rr[:, 0, 2] - Rr[:, 2, 0], Rr[:, 1, 0] - Rr[:, 0, 1]], -1) / 2.0
+    return torch.atan2(torch.sqrt(v.pow(2).sum(-1) + eps ** 2), c)
+
+
+@dataclass(frozen=True)
+class LossWeights:
+    object_map: float = 1.0  # |Omega_O - Omega_O^|
+    hand_map: float = 1.0  # |Omega_M - Omega_M^|
+    lambda1: float = 5.0  # pair-wise attraction
+    lambda2: float = 2.0  # non-pair repulsion
+    d1: float = 2.5  # cm, repulsion truncation
+    anchor: float = 1.0  # L_A
+    d2: float = 1.0  # cm, anchor activation
+    lambda3: float = 5.0  # joints
+    lambda4: float = 5.0  # translation
+    lambda5: float = 2.0  # rotation
+    lambda6: float = 1.0  # object samples inside the hand
+    hand_in_object: float = 1.0  # hand samples inside the object (an addition to the paper)
+    lambda7: float = 1.0  # self-penetration
+
+    def without(self, *names: str) -> LossWeights:
+        """A copy with the named weights set to 0 (ablations)."""
+        from dataclasses import replace
+
+        return replace(self, **{n: 0.0 for n in names})
+
+
+def contact_value(d_cm: torch.Tensor) -> torch.Tensor:
+    """The paper's contact map of distances in cm: 1 - 2 (sigmoid(2 d) - 0.5)."""
+    return 1.0 - 2.0 * (torch.sigmoid(2.0 * d_cm) - 0.5)
+
+
+def grasp_losses(model, q: torch.Tensor, wrist: torch.Tensor, target, init_q: torch.Tensor,
+                 init_wrist: torch.Tensor, w: LossWeights = LossWeights()) -> dict[str, torch.Tensor]:
+    """Every loss term, (B,) each, and their sum under ``total``.
+
+    Args:
+        model: the robot HandModel; q: (B, Ja); wrist: (B, 4, 4) palm-frame poses in the object frame.
+        target: a :class:`~dexfg_framework.synth.target.GraspTarget` for this hand and object.
+        init_q, init_wrist: (B, Ja), (B, 4, 4) the initial grasp (gesture consistency).
+    """
+    T = model.forward_kinematics(q, wrist)
+    pts, _ = model.surface_points(T)  # (B, P, 3)
+    B = q.shape[0]
+    out: dict[str, torch.Tensor] = {}
+    zero = q.new_zeros(B)
+
+    # object side: the hand's signed distance at the object samples
+    X = target.object_points.to(q)[None].expand(B, -1, -1)
+    d_obj = model.signed_distance(T, X)  # (B, N) metres
+    omega_o = contact_value(torch.relu(d_obj) * CM)
+    out["object_map"] = (omega_o - target.object_contact.to(q)).abs().mean(1) if w.object_map else zero
+    out["interpenetration"] = torch.relu(-d_obj).sum(1) * CM if w.lambda6 else zero
+
+    # hand side: the object's SDF at the hand samples
+    d_hand = target.sdf(pts)  # (B, P) metres
+    out["hand_in_object"] = torch.relu(-d_hand).sum(1) * CM if w.hand_in_object else zero
+    if w.hand_map and target.hand_segment_contact:
+        omega_m = contact_value(torch.relu(d_hand) * CM)
+        diffs = [(omega_m[:, idx].mean(1) - value).abs() for idx, value in target.hand_segment_contact_index(model)]
+        out["hand_map"] = torch.stack(diffs, 1).mean(1) if diffs else zero
+    else:
+        out["hand_map"] = zero
+
+    # pair-wise attraction and non-pair repulsion between segments and contact regions
+    pairs = target.pair_tensors(model) if (w.lambda1 or w.lambda2) else None
+    if pairs is not None:
+        idx, reg, same = pairs
+        hand = pts[:, idx.reshape(-1)]  # (B, nS * Ks, 3)
+        R = reg.to(q).reshape(-1, 3)  # (nR * Kr, 3)
+        d = torch.cdist(hand, R[None].expand(B, -1, -1))  # (B, nS*Ks, nR*Kr)
+        d = d.reshape(B, idx.shape[0], idx.shape[1], reg.shape[0], reg.shape[1]).amin(dim=(2, 4)) * CM
+        m = same.to(q.device)
+        out["attraction"] = (d * m).sum((1, 2))
+        out["repulsion"] = (torch.clamp(d, max=w.d1) * ~m).sum((1, 2))
+    else:
+        out["attraction"], out["repulsion"] = zero, zero
+
+    # anchors: each active anchor to the nearest point of its contact region
+    if w.anchor and target.anchor_regions:
+        names, reg = target.anchor_tensors(model)
+        if names is not None:
+            A = model.anchors(T)[:, names]  # (B, nA, 3)
+            d = (A[:, :, None] - reg.to(q)[None]).norm(dim=-1).amin(-1) * CM  # (B, nA)
+            out["anchor"] = torch.where(d > w.d2, d, torch.zeros_like(d)).sum(1)
+        else:
+            out["anchor"] = zero
+    else:
+        out["anchor"] = zero
+
+    # gesture consistency
+    out["gesture_joints"] = (q - init_q).abs().sum(1)
+    out["gesture_translation"] = (wrist[:, :3, 3] - init_wrist[:, :3, 3]).abs().sum(1) * CM
+    out["gesture_rotation"] = rotation_angle(init_wrist[:, :3, :3], wrist[:, :3, :3])
+    out["self_penetration"] = model.self_penetration(T) * CM if w.lambda7 else zero
+
+    out["total"] = (w.object_map * out["object_map"] + w.hand_map * out["hand_map"]
+                    + w.lambda1 * out["attraction"] - w.lambda2 * out["repulsion"] + w.anchor * out["anchor"]
+                    + w.lambda3 * out["gesture_joints"] + w.lambda4 * out["gesture_translation"]
+                    + w.lambda5 * out["gesture_rotation"] + w.lambda6 * out["interpenetration"]
+                    + w.hand_in_object * out["hand_in_object"] + w.lambda7 * out["self_penetration"])
+    return out

@@ -1,0 +1,108 @@
+"""Batched functional grasp optimisation (the paper's step 5, Alg. 1).
+
+From an initial grasp (the hand mapping, or an ablation's init) ``seeds`` perturbed copies are
+optimised together as one batch with AdamW on every loss term; the lowest-loss grasp is kept.
+Parameters: the actuated joints (clamped to the limits after every step), the palm-frame
+translation, and a rotation increment (axis-angle) on the initial palm orientation.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+from dexfg_framework.synth.losses import LossWeights, grasp_losses
+
+
+@dataclass(frozen=True)
+class OptimConfig:
+    steps: int = 200
+    seeds: int = 5
+    lr_joints: float = 0.02
+    lr_rotation: float = 0.01
+    lr_translation: float = 0.002
+    weight_decay: float = 0.0  # AdamW's decoupled decay would pull joints to 0; off
+    jitter_joints: float = 0.05  # rad, extra seeds only (seed 0 starts exactly at the init)
+    jitter_angle: float = 0.05  # rad
+    jitter_position: float = 0.005  # m
+    weights: LossWeights = field(default_factory=LossWeights)
+
+
+@dataclass
+class OptimResult:
+    q: torch.Tensor  # (1, Ja) best grasp
+    wrist: torch.Tensor  # (1, 4, 4)
+    terms: dict[str, float]  # every loss term of the best grasp
+    loss: float
+    best_seed: int
+    history: np.ndarray  # (steps + 1, seeds) total loss per step
+    seconds: float
+
+    def convergence_step(self, tol: float = 0.01) -> int:
+        """First step where the best seed's loss is within ``tol`` (relative) of its final value."""
+        h = self.history[:, self.best_seed]
+        final = h[-1]
+        ok = np.abs(h - final) <= tol * max(abs(final), 1e-9)
+        bad = np.flatnonzero(~ok)
+        return int(bad[-1] + 1) if len(bad) else 0
+
+
+def axis_angle_to_matrix(r: torch.Tensor) -> torch.Tensor:
+    """(B, 3) axis-angle -> (B, 3, 3), smooth at 0."""
+    theta2 = (r * r).sum(-1, keepdim=True)
+    theta = torch.sqrt(theta2 + 1e-12)
+    K = torch.zeros(r.shape[0], 3, 3, dtype=r.dtype, device=r.device)
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -r[:, 2], r[:, 1], -r[:, 0]
+    K = K - K.transpose(1, 2)
+    s = (torch.sin(theta) / theta)[..., None]
+    c = ((1 - torch.cos(theta)) / (theta2 + 1e-12))[..., None]
+    return torch.eye(3, dtype=r.dtype, device=r.device) + s * K + c * K @ K
+
+
+def optimize_grasp(model, target, q0: torch.Tensor, wrist0: torch.Tensor, cfg: OptimConfig = OptimConfig(),
+                   seed: int = 0) -> OptimResult:
+    """Optimise ``cfg.seeds`` perturbed copies of the (1, Ja) / (1, 4, 4) initial grasp together."""
+    t0 = time.perf_counter()
+    dtype = torch.float32
+    gen = torch.Generator().manual_seed(seed)
+    B = cfg.seeds
+    lo, hi = (torch.as_tensor(x, dtype=dtype) for x in (model.lower, model.upper))
+    q_init = model.clamp(q0.to(dtype)).expand(B, -1).clone()
+    W_init = wrist0.to(dtype).expand(B, -1, -1).clone()
+    dq = torch.randn(B, q_init.shape[1], generator=gen) * cfg.jitter_joints
+    dr = torch.randn(B, 3, generator=gen) * cfg.jitter_angle
+    dt = torch.randn(B, 3, generator=gen) * cfg.jitter_position
+    dq[0], dr[0], dt[0] = 0, 0, 0
+    q = torch.maximum(torch.minimum(q_init + dq, hi), lo).requires_grad_()
+    r = dr.clone().requires_grad_()
+    t = (W_init[:, :3, 3] + dt).requires_grad_()
+    R0 = W_init[:, :3, :3]
+    opt = torch.optim.AdamW([{"params": [q], "lr": cfg.lr_joints}, {"params": [r], "lr": cfg.lr_rotation},
+                             {"params": [t], "lr": cfg.lr_translation}], weight_decay=cfg.weight_decay)
+
+    def wrist_of(r, t):
+        W = torch.zeros(B, 4, 4, dtype=dtype)
+        W[:, :3, :3] = R0 @ axis_angle_to_matrix(r)
+        W[:, :3, 3] = t
+        W[:, 3, 3] = 1.0
+        return W
+
+    history = []
+    for _ in range(cfg.steps):
+        opt.zero_grad(set_to_none=True)
+        terms = grasp_losses(model, q, wrist_of(r, t), target, q_init, W_init, cfg.weights)
+        terms["total"].sum().backward()
+        history.append(terms["total"].detach().numpy().copy())
+        opt.step()
+        with torch.no_grad():
+            q.copy_(torch.maximum(torch.minimum(q, hi), lo))
+    with torch.no_grad():
+        W = wrist_of(r, t)
+        terms = grasp_losses(model, q, W, target, q_init, W_init, cfg.weights)
+    history.append(terms["total"].numpy().copy())
+    best = int(terms["total"].argmin())
+    return OptimResult(q[best:best + 1].detach().clone(), W[best:best + 1].clone(),
+                       {k: float(v[best]) for k, v in terms.items()}, float(terms["total"][best]), best,
+                       np.stack(history), time.perf_counter() - t0)
