@@ -185,11 +185,17 @@ class HandModel:
         self._self_mask = self._self_collision_mask(len(ordered))
 
     def _self_collision_mask(self, n_shapes: int) -> np.ndarray:
-        """(S_points, shapes) True where a self-collision point may be penalised against a shape.
+        """(S_points, shapes) True where a self-collision point may be penalised against a shape."""
+        allowed = self.link_collision_allowed()
+        point_link = self.surface.link_index[self._self_point_index]
+        return allowed[point_link][:, self._shape_link[:n_shapes]]
+
+    def link_collision_allowed(self) -> np.ndarray:
+        """(L, L) bool: may links i and j collide (self-collision, and contacts in simulation)?
 
         Links joined by fixed joints form one rigid body (a link without geometry joins its
         parent's); a body never collides with itself or with the bodies it is jointed to
-        (they overlap at the joint by design).
+        (they overlap at the joint by design); hand.yaml's ``self_collision_exclude`` pairs neither.
         """
         urdf = self.description.urdf
         group = list(range(len(self.link_names)))
@@ -212,8 +218,7 @@ class HandModel:
         for la, lb in self.spec.self_collision_exclude:
             a, b = self._link_index[la], self._link_index[lb]
             allowed[a, b] = allowed[b, a] = False
-        point_link = self.surface.link_index[self._self_point_index]
-        return allowed[point_link][:, self._shape_link[:n_shapes]]
+        return allowed
 
     def _t(self, dtype: torch.dtype, device: torch.device) -> dict[str, Tensor]:
         key = (dtype, str(device))

@@ -1,0 +1,119 @@
+"""MuJoCo refinement of an optimised grasp (the paper's step 6): attempt the grasp in simulation.
+
+The object is static; the hand starts backed off along the palm normal with its fingers opened
+part way, moves in to the optimised palm pose, closes to the optimised joints (the servos cannot
+push through the object or through other fingers), and settles. The joints and palm pose it
+ends at are the refined grasp: the simulator's contact resolution has removed the penetration and
+the self-collision the optimisation left.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from dexfg_framework.sim.scene import build_scene
+
+
+@dataclass(frozen=True)
+class RefineConfig:
+    backoff: float = 0.03  # m along -palm normal at the start
+    open_fraction: float = 0.5  # start joints: this far from the target towards the open pose
+    approach_steps: int = 250
+    close_steps: int = 250
+    settle_steps: int = 150
+    timestep: float = 0.002
+
+
+@dataclass
+class RefineResult:
+    q: torch.Tensor  # (1, Ja) refined actuated joints
+    wrist: torch.Tensor  # (1, 4, 4) refined palm pose in the object frame
+    penetration_before: float  # m, deepest hand-object contact penetration at the optimised grasp
+    penetration_after: float
+    contacts: int  # hand-object contacts at the end
+    seconds: float
+
+
+def _penetration(m, d, idx) -> tuple[float, int]:
+    """Deepest hand-object penetration (m) and the number of hand-object contacts."""
+    obj = set(idx.object_geoms.tolist())
+    deepest, n = 0.0, 0
+    for i in range(d.ncon):
+        c = d.contact[i]
+        if (c.geom1 in obj) != (c.geom2 in obj):
+            n += 1
+            deepest = max(deepest, -float(c.dist))
+    return deepest, n
+
+
+def _set_palm(m, d, idx, model, W_palm: np.ndarray) -> None:
+    import mujoco
+
+    T_root = W_palm @ np.linalg.inv(model.T_root_palm)
+    q = np.zeros(4)
+    mujoco.mju_mat2Quat(q, np.ascontiguousarray(T_root[:3, :3]).reshape(-1))
+    d.mocap_pos[idx.mocap_id] = T_root[:3, 3]
+    d.mocap_quat[idx.mocap_id] = q
+
+
+def _palm_pose(m, d, idx, model) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, :3] = d.xmat[idx.root_body].reshape(3, 3)
+    T[:3, 3] = d.xpos[idx.root_body]
+    return T @ model.T_root_palm
+
+
+def refine_grasp(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: RefineConfig = RefineConfig()) -> RefineResult:
+    """Attempt the grasp (1, Ja) ``q`` at palm pose (1, 4, 4) ``wrist`` on the static ``obj``."""
+    import mujoco
+
+    t0 = time.perf_counter()
+    m, idx = build_scene(model, obj, object_free=False, gravity=False, timestep=cfg.timestep)
+    d = mujoco.MjData(m)
+    q_t = q.detach().double()
+    full_t = model.full_joint_angles(q_t)[0].numpy()
+    W = wrist.detach().double()[0].numpy()
+
+    # penetration of the optimised grasp itself, placed kinematically
+    d.qpos[idx.hand_joint_qpos] = full_t
+    T_root = W @ np.linalg.inv(model.T_root_palm)
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, np.ascontiguousarray(T_root[:3, :3]).reshape(-1))
+    root_q = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "h_free")]
+    d.qpos[root_q:root_q + 3], d.qpos[root_q + 3:root_q + 7] = T_root[:3, 3], quat
+    mujoco.mj_forward(m, d)
+    pen_before, _ = _penetration(m, d, idx)
+
+    # start: backed off along the palm normal, fingers part open
+    q_open = model.clamp(model.named_pose("open", torch.float64))[0].numpy()
+    q_start = q_t[0].numpy() + cfg.open_fraction * (q_open - q_t[0].numpy())
+    W_start = W.copy()
+    W_start[:3, 3] -= cfg.backoff * W[:3, 2]
+    mujoco.mj_resetData(m, d)
+    d.qpos[idx.hand_joint_qpos] = model.full_joint_angles(torch.as_tensor(q_start)[None])[0].numpy()
+    T_root = W_start @ np.linalg.inv(model.T_root_palm)
+    mujoco.mju_mat2Quat(quat, np.ascontiguousarray(T_root[:3, :3]).reshape(-1))
+    d.qpos[root_q:root_q + 3], d.qpos[root_q + 3:root_q + 7] = T_root[:3, 3], quat
+    _set_palm(m, d, idx, model, W_start)
+    d.ctrl[:] = q_start
+    mujoco.mj_forward(m, d)
+    for k in range(cfg.approach_steps):  # move in
+        a = (k + 1) / cfg.approach_steps
+        Wk = W_start.copy()
+        Wk[:3, 3] = (1 - a) * W_start[:3, 3] + a * W[:3, 3]
+        _set_palm(m, d, idx, model, Wk)
+        mujoco.mj_step(m, d)
+    for k in range(cfg.close_steps):  # close
+        a = (k + 1) / cfg.close_steps
+        d.ctrl[:] = (1 - a) * q_start + a * q_t[0].numpy()
+        mujoco.mj_step(m, d)
+    for _ in range(cfg.settle_steps):
+        mujoco.mj_step(m, d)
+    pen_after, contacts = _penetration(m, d, idx)
+    act_q = np.array([d.qpos[idx.hand_joint_qpos[model.joint_names.index(n)]] for n in model.actuated_joint_names])
+    q_ref = model.clamp(torch.as_tensor(act_q)[None])
+    W_ref = torch.as_tensor(_palm_pose(m, d, idx, model))[None]
+    return RefineResult(q_ref, W_ref, pen_before, pen_after, contacts, time.perf_counter() - t0)
