@@ -14,4 +14,4 @@ split:
 keypoints: [nozzle_tip, trigger_tip, trigger_top, head_top, base_center, neck_back, body_front]
 regions: [trigger, head, nozzle, neck, body]
 demos: [demos/use.demo.yaml]
-weights: {}
+weights: {shape_model: weights/shape_model.safetensors}

@@ -1,0 +1,79 @@
+"""``dexfg synth`` (functional grasp synthesis into a dataset) and ``dexfg dataset show``."""
+from __future__ import annotations
+
+import json
+import sys
+
+
+def add_parser(sub) -> None:
+    s = sub.add_parser("synth", help="synthesise functional grasps for a hand on a category's objects")
+    s.add_argument("--hand", required=True)
+    s.add_argument("--category", required=True)
+    s.add_argument("--instances", nargs="+", help="instance names or indices (default: all)")
+    s.add_argument("--objects", type=int, help="the first N instances")
+    s.add_argument("--seeds", type=int, default=None, help="grasps optimised together per object (default 5)")
+    s.add_argument("--steps", type=int, default=None, help="optimisation steps (default 200)")
+    s.add_argument("--init", choices=["mapping", "mean", "direct", "fingertip"], default=None)
+    s.add_argument("--off", nargs="+", default=(), metavar="WEIGHT", help="loss weights set to 0 (ablations)")
+    s.add_argument("--no-refine", action="store_true", help="skip the MuJoCo refinement")
+    s.add_argument("--seed", type=int, default=None)
+    s.add_argument("--render", action="store_true", help="a PNG per object under OUT/renders/")
+    s.add_argument("--out", required=True, help="dataset folder (created, or resumed)")
+    s.add_argument("--threads", type=int, default=None)
+    s.set_defaults(func=cmd_synth)
+
+    d = sub.add_parser("dataset", help="inspect grasp datasets")
+    ds = d.add_subparsers(dest="dataset_command", required=True)
+    v = ds.add_parser("show", help="summary of a dataset folder")
+    v.add_argument("folder")
+    v.add_argument("--json", action="store_true")
+    v.set_defaults(func=cmd_show)
+
+
+def cmd_synth(args) -> int:
+    import torch
+
+    from dexfg_framework.cli.common import registry
+    from dexfg_framework.synth.pipeline import config_with, instance_list, synthesize
+
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    reg = registry("categories")
+    reg.hands()
+    cat = reg.category(args.category)
+    reg.hand(args.hand)  # a clear error for an unknown hand before any work
+    idx = instance_list(cat, args.instances, args.objects)
+    cfg = config_with(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
+                      seed=args.seed, off=tuple(args.off))
+    from tqdm import tqdm
+
+    bar = {"b": None}
+
+    def progress(done: int, total: int, name: str) -> None:
+        if bar["b"] is None:
+            bar["b"] = tqdm(total=total, desc=f"{args.hand} on {cat.name}", unit="object", file=sys.stderr)
+        bar["b"].n = done
+        bar["b"].set_postfix_str(name)
+        bar["b"].refresh()
+
+    ds = synthesize(args.hand, cat.name, args.out, idx, cfg, render=args.render, registry=reg, progress=progress)
+    if bar["b"] is not None:
+        bar["b"].close()
+    s = ds.summary()
+    print(f"{args.out}: {s['records']} grasps of {s['hand']} on {s['category']} "
+          f"({len(s['instances'])} instances), mean {s['mean_seconds']} s per object")
+    return 0
+
+
+def cmd_show(args) -> int:
+    from dexfg_framework.synth.dataset import GraspDataset
+
+    s = GraspDataset.open(args.folder).summary()
+    if args.json:
+        print(json.dumps(s, indent=2))
+        return 0
+    print(f"{s['folder']}: {s['records']} grasps, hand {s['hand']}, category {s['category']}")
+    print(f"  instances: {', '.join(s['instances'])}")
+    print(f"  refined in MuJoCo: {s['refined']}; mean {s['mean_seconds']} s per object; "
+          f"DexFG {s['framework_version']}, hand spec {str(s['hand_spec_hash'])[:12]}")
+    return 0
