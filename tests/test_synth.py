@@ -1,0 +1,195 @@
+"""Grasp synthesis: the paper's loss terms, a short optimisation, refinement, datasets and resume."""
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import torch
+
+from conftest import ROOT, hand_model
+from dexfg_framework.synth.losses import LossWeights, grasp_losses
+from dexfg_framework.synth.target import GraspTarget
+
+DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
+
+
+class _Box:
+    """A 4 cm cube at the origin as an SDF (exact)."""
+
+    def __call__(self, p):
+        q = p.abs() - 0.02
+        return q.clamp_min(0).norm(dim=-1) + q.amax(-1).clamp_max(0)
+
+
+def _posed(model, q=None):
+    q = model.named_pose("open", torch.float64) if q is None else q
+    W = torch.eye(4, dtype=torch.float64)[None].clone()
+    W[0, :3, 3] = torch.tensor([0.0, 0.0, 0.1])
+    with torch.no_grad():
+        T = model.forward_kinematics(q, W)
+        pts, _ = model.surface_points(T)
+    return q, W, T, pts[0]
+
+
+def _target(points, contact, regions=None, anchors=None):
+    return GraspTarget(None, torch.as_tensor(points, dtype=torch.float32), torch.as_tensor(contact, dtype=torch.float32),
+                       regions or {}, anchors or {}, {}, _Box())
+
+
+def test_each_term_is_zero_when_satisfied_and_positive_when_violated():
+    from dexfg_framework import canonical
+
+    model = hand_model("shadow")
+    q, W, T, pts = _posed(model)
+    seg = canonical.SEGMENT_INDEX["index_distal"]
+    on_segment = pts[torch.as_tensor(model.surface.segment == seg)][:20]
+    far = on_segment + torch.tensor([0.0, 0.0, 0.2], dtype=torch.float64)
+    anchor = model.anchors(T)[0, model.anchor_names.index("index_distal_pad")]
+    w = LossWeights()
+    # attraction: the segment's region on the segment -> 0; 20 cm away -> about 20 cm * ...
+    near = grasp_losses(model, q, W, _target(far, np.zeros(20), {seg: on_segment.float()}), q, W, w)
+    away = grasp_losses(model, q, W, _target(far, np.zeros(20), {seg: far.float()}), q, W, w)
+    assert float(near["attraction"]) < 0.05 and float(away["attraction"]) > 15.0
+    # anchors: below d2 = 1 cm inactive, beyond it the distance in cm
+    a_ok = grasp_losses(model, q, W, _target(far, np.zeros(20), anchors={"index_distal_pad": anchor[None].float()}), q, W, w)
+    a_far = grasp_losses(model, q, W, _target(far, np.zeros(20),
+                                              anchors={"index_distal_pad": (anchor + 0.05)[None].float()}), q, W, w)
+    assert float(a_ok["anchor"]) == 0.0 and float(a_far["anchor"]) > 5.0
+    # gesture: zero at the init, positive away from it
+    q2 = q + 0.1
+    g = grasp_losses(model, q2, W, _target(far, np.zeros(20)), q, W, w)
+    assert float(near["gesture_joints"]) == 0.0 and float(g["gesture_joints"]) > 0.5
+    # interpenetration: object samples inside the hand count, outside ones do not
+    inside = grasp_losses(model, q, W, _target(on_segment - 0.003 * torch.tensor([0, 0, 1.0]), np.zeros(20)), q, W, w)
+    assert float(near["interpenetration"]) == 0.0
+    assert float(inside["interpenetration"]) > 0.0
+    # the object map: demo contact 1 where the hand is 20 cm away -> |0 - 1|
+    om = grasp_losses(model, q, W, _target(far, np.ones(20)), q, W, w)
+    assert float(om["object_map"]) > 0.9 and float(near["object_map"]) < 1e-6
+    # hand samples inside the object: the box around the palm
+    W_in = W.clone()
+    W_in[0, :3, 3] = 0.0
+    hin = grasp_losses(model, q, W_in, _target(far, np.zeros(20)), q, W_in, w)
+    assert float(hin["hand_in_object"]) > 0 and float(near["hand_in_object"]) == 0.0
+    # self-penetration: the open hand is clean
+    assert float(near["self_penetration"]) == 0.0
+
+
+def test_gradients_match_finite_differences():
+    from dexfg_framework import canonical
+
+    model = hand_model("shadow")
+    q, W, T, pts = _posed(model)
+    seg = canonical.SEGMENT_INDEX["index_distal"]
+    region = (pts[torch.as_tensor(model.surface.segment == seg)][:20] + torch.tensor([0.01, 0.02, 0.0])).float()
+    tgt = _target(region, np.full(20, 0.5), {seg: region},
+                  {"index_distal_pad": (region[:1] + 0.02)})
+    q = (q + 0.05).requires_grad_()
+    loss = grasp_losses(model, q, W, tgt, q.detach(), W, LossWeights())["total"].sum()
+    (g,) = torch.autograd.grad(loss, q)
+    k = model.actuated_joint_names.index(next(n for n in model.actuated_joint_names if "FFJ3" in n))
+    eps = 1e-5
+    qp, qm = q.detach().clone(), q.detach().clone()
+    qp[0, k] += eps
+    qm[0, k] -= eps
+    f = lambda x: float(grasp_losses(model, x, W, tgt, q.detach(), W, LossWeights())["total"].sum())  # noqa: E731
+    fd = (f(qp) - f(qm)) / (2 * eps)
+    assert abs(fd - float(g[0, k])) < 1e-3 * max(1.0, abs(fd)), (fd, float(g[0, k]))
+    assert torch.isfinite(g).all()
+
+
+@pytest.fixture(scope="module")
+def mug_synth():
+    from dexfg_framework.synth.pipeline import SynthConfig, Synthesizer, config_with
+
+    cfg = config_with(SynthConfig(), steps=40, seeds=3, refine=False)
+    return Synthesizer("shadow", "mug", cfg)
+
+
+def test_short_optimisation_lowers_loss_and_penetration_on_the_mug(mug_synth):
+    rec = mug_synth.synthesize_one(0)
+    assert rec["losses"]["total"] < rec["loss_start"]
+    assert rec["convergence_step"] <= 40
+    # against the mapping init, placed as is
+    from dexfg_framework.synth.target import make_target
+
+    q0, _ = mug_synth.initial_grasp()
+    tgt = make_target(mug_synth.maps, mug_synth.demo.object, mug_synth.finger_map)
+    W0 = mug_synth.demo.wrist.float()
+    start = grasp_losses(mug_synth.model, q0.float(), W0, tgt, q0.float(), W0, LossWeights())
+    assert rec["losses"]["interpenetration"] + rec["losses"]["hand_in_object"] <= \
+        float(start["interpenetration"] + start["hand_in_object"]) + 1e-6
+
+
+def test_refinement_removes_penetration(mug_synth):
+    from dexfg_framework.sim.refine import refine_grasp
+    from dexfg_framework.synth.target import make_target
+
+    q0, _ = mug_synth.initial_grasp()
+    tgt = make_target(mug_synth.maps, mug_synth.demo.object, mug_synth.finger_map)
+    W = mug_synth.demo.wrist.clone()
+    W[0, :3, 3] += torch.as_tensor(-0.01 * W[0, :3, 2].numpy())  # pushed 1 cm into the mug
+    res = refine_grasp(mug_synth.model, tgt.obj, q0, W)
+    assert res.penetration_after < max(0.002, 0.5 * res.penetration_before)
+    lo, hi = np.asarray(mug_synth.model.lower), np.asarray(mug_synth.model.upper)
+    assert np.all(res.q[0].numpy() >= lo - 1e-6) and np.all(res.q[0].numpy() <= hi + 1e-6)
+
+
+def _records(folder):
+    out = {}
+    for shard in sorted((folder / "shards").glob("*.jsonl")):
+        for line in shard.read_text().splitlines():
+            r = json.loads(line)
+            r.pop("timing")
+            out.setdefault(r["key"], []).append(r)
+    return out
+
+
+def test_killed_run_resumes_to_exactly_the_uninterrupted_records(tmp_path):
+    args = ["synth", "--hand", "parallel_gripper", "--category", "mug", "--instances", "0", "1", "2",
+            "--steps", "8", "--seeds", "2", "--no-refine", "--threads", "1"]
+    killed, straight = tmp_path / "killed", tmp_path / "straight"
+    p = subprocess.Popen(DEXFG + args + ["--out", str(killed)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    shard = killed / "shards" / "shard-00000.jsonl"
+    deadline = time.time() + 240
+    while time.time() < deadline and p.poll() is None:
+        if shard.is_file() and shard.read_text().count("\n") >= 1:
+            break
+        time.sleep(0.05)
+    assert p.poll() is None, "the run ended before it could be killed"
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    with open(shard, "a") as f:  # as if the kill had cut a record in half
+        f.write('{"key": "mug_00')
+    r = subprocess.run(DEXFG + args + ["--out", str(killed)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    r = subprocess.run(DEXFG + args + ["--out", str(straight)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    a, b = _records(killed), _records(straight)
+    assert sorted(a) == sorted(b) == ["mug_000", "mug_001", "mug_002"]
+    assert all(len(v) == 1 for v in a.values())
+    assert a == b
+    r = subprocess.run(DEXFG + ["dataset", "show", str(killed), "--json"], capture_output=True, text=True)
+    s = json.loads(r.stdout)
+    assert s["records"] == 3 and s["hand"] == "parallel_gripper" and s["category"] == "mug"
+    # a different configuration into the same folder is refused, not mixed in
+    r = subprocess.run(DEXFG + [a for a in args if a != "--no-refine"] + ["--out", str(killed)],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "config_hash" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_bad_synth_arguments_fail_clearly(tmp_path):
+    r = subprocess.run(DEXFG + ["synth", "--hand", "shadw", "--category", "mug", "--out", str(tmp_path / "x")],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "shadow" in r.stderr and "Traceback" not in r.stderr
+    assert not (tmp_path / "x").exists()
+    r = subprocess.run(DEXFG + ["synth", "--hand", "shadow", "--category", "mug", "--off", "lambda9",
+                                "--out", str(tmp_path / "y")], capture_output=True, text=True)
+    assert r.returncode == 2 and "lambda9" in r.stderr
