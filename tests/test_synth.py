@@ -193,3 +193,38 @@ def test_bad_synth_arguments_fail_clearly(tmp_path):
     r = subprocess.run(DEXFG + ["synth", "--hand", "shadow", "--category", "mug", "--off", "lambda9",
                                 "--out", str(tmp_path / "y")], capture_output=True, text=True)
     assert r.returncode == 2 and "lambda9" in r.stderr
+
+
+HANDS = ["shadow", "schunk_svh", "hit_dlr_ii", "allegro", "barrett", "parallel_gripper", "human"]
+REFERENCE_HANDS = ["allegro_dexurdf", "barrett_dexurdf", "panda_dexurdf"]
+
+
+def _hand_path_registry(monkeypatch, path):
+    from dexfg_framework.registry import get_registry
+
+    monkeypatch.setenv("DEXFG_HAND_PATH", str(path))
+    return get_registry(load_entrypoints=False)
+
+
+@pytest.mark.parametrize("hand", HANDS + ["example_claw"] + REFERENCE_HANDS)
+def test_synthesis_runs_unchanged_for_every_hand(hand, monkeypatch):
+    """Mapping, optimisation and MuJoCo refinement for built-in, third-party and real-URDF hands."""
+    from conftest import EXAMPLE_HAND, REFERENCE
+    from dexfg_framework.synth.pipeline import SynthConfig, Synthesizer, config_with
+
+    if hand == "example_claw":
+        reg = _hand_path_registry(monkeypatch, EXAMPLE_HAND.parent)
+    elif hand in REFERENCE_HANDS:
+        if not (REFERENCE / "hands").is_dir():
+            pytest.skip("../shared/reference is absent")
+        reg = _hand_path_registry(monkeypatch, ROOT / "examples" / "reference_hands")
+    else:
+        reg = None
+    syn = Synthesizer(hand, "mug", config_with(SynthConfig(), steps=3, seeds=2), registry=reg)
+    rec = syn.synthesize_one(0)
+    model = syn.model
+    assert set(rec["refined"]["q"]) == set(model.actuated_joint_names)
+    assert set(rec["optimized"]["q_full"]) == set(model.joint_names)
+    assert np.isfinite(rec["losses"]["total"]) and rec["refined"]["penetration_after_mm"] >= 0
+    dropped = model.spec.fingers.drop
+    assert not set(dropped) & set(rec["finger_map"])
