@@ -112,8 +112,6 @@ BUILTIN_CATEGORIES = ["camera", "flashlight", "hammer", "key", "knife", "mug", "
 @pytest.mark.parametrize("name", BUILTIN_CATEGORIES)
 def test_builtin_demo_touches_its_regions_without_penetrating(name):
     """Every built-in category ships a demonstration whose targeted segments touch their regions."""
-    import numpy as np
-
     from dexfg_framework import canonical
     from dexfg_framework.contact.extract import extract_contact
 

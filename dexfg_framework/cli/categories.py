@@ -65,6 +65,18 @@ def cmd_show(args) -> int:
     info["shown_instance"] = {"name": obj.name, "extents_m": obj.mesh.extents.round(4).tolist(),
                               "watertight": bool(obj.mesh.is_watertight), "faces": int(len(obj.mesh.faces)),
                               "params": {k: round(v, 5) for k, v in obj.params.items()}}
+    weights = {}
+    for kind in cat.spec.weights:
+        path = cat.weights_path(kind)
+        entry = {"file": str(path)}
+        if kind == "shape_model" and path is not None and path.is_file():
+            from dexfg_framework.shape.model import ShapeModel
+
+            made = ShapeModel.load(path).info
+            entry.update({k: made.get(k) for k in ("command", "seed", "steps", "train_seconds", "threads",
+                                                   "final_sdf_l1", "made", "torch")})
+        weights[kind] = entry
+    info["weights"] = weights
     if args.render:
         from dexfg_framework.objects.render import render_object
 
@@ -83,6 +95,10 @@ def cmd_show(args) -> int:
     print(f"  demos: {', '.join(cat.spec.demos) or '(none)'}")
     s = info["shown_instance"]
     print(f"  {s['name']}: {s['extents_m']} m, {s['faces']} faces, watertight {s['watertight']}")
+    for kind, w in weights.items():
+        made = f": `{w.get('command')}`, seed {w.get('seed')}, {w.get('steps')} steps, {w.get('train_seconds')} s " \
+               f"({w.get('threads')} threads, {w.get('made')})" if w.get("command") else ""
+        print(f"  weights.{kind}: {w['file']}{made}")
     if args.render:
         print(f"  wrote {args.render}")
     return 0

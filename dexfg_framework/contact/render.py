@@ -165,3 +165,32 @@ def render_knuckle_maps(items: list[tuple[str, object, object]], out: str | Path
     fig.suptitle(title, fontsize=10)
     fig.subplots_adjust(left=0, right=1, top=0.88, bottom=0.14, wspace=0)
     return save_figure(fig, out, dpi=100)
+
+
+def render_grasp_grid(items: list[tuple[str, object, object]], out: str | Path, title: str = "",
+                      views: tuple[tuple[float, float], ...] = ((25, -60), (25, 120)), size: float = 2.6,
+                      dpi: int = 80) -> Path:
+    """Several grasps side by side (columns), each from the same ``views`` (rows).
+
+    ``items``: (label, ObjectMesh, PosedHand) per column.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    n, rows = len(items), len(views)
+    fig = plt.figure(figsize=(n * size, rows * size + 0.5), dpi=dpi)
+    for col, (label, obj, hand) in enumerate(items):
+        obj_tris = mesh_triangles(obj.mesh, max_faces=6000, edge=0.01)
+        hand_tris, hand_cols = _hand_faces(hand)
+        scene = np.concatenate([obj_tris, hand_tris])
+        cols = np.concatenate([np.tile(_OBJECT, (len(obj_tris), 1)), hand_cols])
+        centre, half = bounds(scene, 1.02)
+        for r, (elev, azim) in enumerate(views):
+            ax = panel(fig, r * n + col, rows * n, label if r == 0 else "", elev, azim, scene, cols, centre, half,
+                       zoom=1.3, rows=rows)
+            ax.title.set_fontsize(8)
+    fig.suptitle(title, fontsize=9)
+    fig.subplots_adjust(left=0, right=1, top=0.9, bottom=0, wspace=0, hspace=0)
+    return save_figure(fig, out, dpi=dpi)

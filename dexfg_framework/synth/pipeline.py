@@ -142,7 +142,8 @@ class Synthesizer:
                   "scale": self.scale, "demo": self.demo.path.name, "finger_map": self.finger_map,
                   "mapping": map_info, "losses": {k: round(v, 6) for k, v in res.terms.items()},
                   "best_seed": res.best_seed, "convergence_step": res.convergence_step(),
-                  "loss_start": round(float(res.history[0].min()), 6)}
+                  "loss_start": round(float(res.history[0].min()), 6),
+                  "loss_curve": [round(float(v), 4) for v in res.history.min(1)]}
         aq, fq = _joints(self.model, q_opt)
         record["optimized"] = {"q": aq, "q_full": fq, "wrist": _pose(W_opt)}
         q_final, W_final = q_opt, W_opt
