@@ -24,30 +24,43 @@ from dexfg_framework.synth.pipeline import SynthConfig, Synthesizer, config_with
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "synthesis"
 HANDS = ["shadow", "schunk_svh", "hit_dlr_ii", "allegro", "barrett", "parallel_gripper"]
-CATEGORIES = ["mug", "spray_bottle", "knife", "pen"]
+CATEGORIES = ["mug", "spray_bottle", "knife", "pen"]  # renders: in this order (pen last: its model trains last)
 INITS = ["mapping", "mean", "direct", "fingertip"]
 
 
 def renders(instance: int) -> None:
-    summary = {}
-    for hand in HANDS:
-        items = []
-        for cat in CATEGORIES:
+    """Synthesise every (category, hand) pair (kept in renders.json, so a second call resumes), then draw."""
+    path = OUT / "renders.json"
+    done = json.loads(path.read_text()) if path.is_file() else {}
+    for cat in CATEGORIES:
+        for hand in HANDS:
+            key = f"{hand}/{cat}"
+            if key in done:
+                continue
             syn = Synthesizer(hand, cat, SynthConfig())
             rec = syn.synthesize_one(instance)
-            q = torch.tensor([[rec["refined"]["q"][n] for n in syn.model.actuated_joint_names]], dtype=torch.float64)
-            w = rec["refined"]["wrist"]
-            W = pose_to_wrist(w["position"], w["quaternion_wxyz"])
-            obj = syn.category.instance(instance).scaled(syn.scale)
-            items.append((f"{rec['instance']}", obj, PosedHand.from_model(syn.model, q, W)))
-            summary[f"{hand}/{cat}"] = {k: rec[k] for k in ("losses", "timing", "convergence_step")} | {
-                "penetration_mm": [rec["refined"]["penetration_before_mm"], rec["refined"]["penetration_after_mm"]],
-                "contacts": rec["refined"]["contacts"]}
-            print(f"{hand} {cat}: loss {rec['loss_start']:.1f} -> {rec['losses']['total']:.1f}, "
-                  f"penetration {rec['refined']['penetration_before_mm']:.1f} -> "
-                  f"{rec['refined']['penetration_after_mm']:.1f} mm, {rec['timing']['total']:.1f} s", flush=True)
+            done[key] = {"instance": rec["instance"], "scale": rec["scale"], "refined": rec["refined"],
+                         "losses": rec["losses"], "timing": rec["timing"], "loss_start": rec["loss_start"],
+                         "convergence_step": rec["convergence_step"]}
+            path.write_text(json.dumps(done, indent=1))
+            print(f"{hand} {cat}: loss {rec['loss_start']:.1f} -> {rec['losses']['total']:.1f}, penetration "
+                  f"{rec['refined']['penetration_before_mm']:.1f} -> {rec['refined']['penetration_after_mm']:.1f} mm, "
+                  f"{rec['refined']['contacts']} contacts, {rec['timing']['total']:.1f} s", flush=True)
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.registry import get_registry
+
+    reg = get_registry(load_entrypoints=False)
+    for hand in HANDS:
+        model = HandModel.from_name(hand, reg)
+        items = []
+        for cat in CATEGORIES:
+            r = done[f"{hand}/{cat}"]
+            q = torch.tensor([[r["refined"]["q"][n] for n in model.actuated_joint_names]], dtype=torch.float64)
+            W = pose_to_wrist(r["refined"]["wrist"]["position"], r["refined"]["wrist"]["quaternion_wxyz"])
+            obj = reg.category(cat).instance(r["instance"]).scaled(r["scale"])
+            items.append((r["instance"], obj, PosedHand.from_model(model, q, W)))
         render_grasp_grid(items, OUT / f"{hand}.png", f"{hand}: synthesised functional grasps (refined in MuJoCo)")
-    (OUT / "renders.json").write_text(json.dumps(summary, indent=1))
+        print(f"wrote {OUT / (hand + '.png')}", flush=True)
 
 
 def _steps_to(curve: list[float], level: float) -> int:

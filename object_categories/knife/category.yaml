@@ -14,4 +14,4 @@ split:
 keypoints: [blade_tip, heel, spine_base, edge_mid, handle_end, handle_top_mid]
 regions: [blade, handle, spine]
 demos: [demos/use.demo.yaml]
-weights: {}
+weights: {shape_model: weights/shape_model.safetensors}
