@@ -27,7 +27,7 @@ OUT = ROOT / "docs" / "correspondence"
 SCANS = ROOT.parent / "shared" / "reference" / "objects"
 PICTURE_CATEGORIES = ["mug", "spray_bottle", "knife", "pen"]
 #: real scans placed into a category frame: (category, file, xyz, rpy)
-REAL = [("mug", "mug/ocrtoc_mug.ply", (0.0, 0.0, 0.0407), (0.0, 0.0, math.pi)),
+REAL = [("mug", "mug/ocrtoc_mug.ply", (0.0118, 0.0, 0.0407), (0.0, 0.0, math.pi)),  # body axis onto z, base at 0
         ("pen", "pen/ocrtoc_black_marker.ply", (0.0, 0.0, 0.0), (0.0, 0.0, math.pi))]
 
 
@@ -66,11 +66,11 @@ def pck(reg) -> None:
     readme.write_text("\n".join(text) + ("\n" + keep if keep else ""))
 
 
-def pictures(reg) -> None:
+def pictures(reg, categories: list[str] = PICTURE_CATEGORIES) -> None:
     lines = ["## Contact diffusion", "",
              "Each demonstration's knuckle-level contact map (left) carried to other instances through the",
              "template (`diffuse_contact`, as `dexfg contact --category C --instance I`).", ""]
-    for name in PICTURE_CATEGORIES:
+    for name in categories:
         cat = reg.category(name)
         corr = Correspondence.for_category(cat)
         demo = load_demo(cat.demo_paths()[0], reg, category=cat)
@@ -81,8 +81,8 @@ def pictures(reg) -> None:
             items.append((f"{obj.name} (held out)", diffuse_contact(maps, demo.object, obj, corr), obj))
         png = OUT / f"{name}_diffused.png"
         render_knuckle_maps(items, png, f"{name}: {demo.spec.description}")
-        lines.append(f"![]({png.name})")
         print(f"wrote {png}", flush=True)
+    lines += [f"![]({n}_diffused.png)" for n in PICTURE_CATEGORIES]
     for name, rel, xyz, rpy in REAL:
         if not (SCANS / rel).is_file():
             print(f"skipped {rel}: ../shared/reference is absent")
@@ -95,8 +95,8 @@ def pictures(reg) -> None:
         items = [(f"{demo.object.name} (demonstration)", maps, demo.object),
                  (f"{scan.name} (real scan)", diffuse_contact(maps, demo.object, scan, corr), scan)]
         png = OUT / f"{name}_to_{scan.name}.png"
-        render_knuckle_maps(items, png, f"{name} demonstration diffused to a real scan ({rel}, "
-                                        f"rpy {tuple(round(a, 3) for a in rpy)}, xyz {xyz})")
+        render_knuckle_maps(items, png, f"{name} -> real scan {rel}\n(rpy {tuple(round(a, 3) for a in rpy)}, "
+                                        f"xyz {xyz})")
         lines.append(f"![]({png.name})")
         print(f"wrote {png}", flush=True)
     readme = OUT / "README.md"
@@ -109,13 +109,14 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--pck", action="store_true")
     ap.add_argument("--pictures", action="store_true")
+    ap.add_argument("--real-only", action="store_true", help="with --pictures: only the real scans")
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     reg = get_registry(load_entrypoints=False)
     if args.pck:
         pck(reg)
     if args.pictures:
-        pictures(reg)
+        pictures(reg, [] if args.real_only else PICTURE_CATEGORIES)
 
 
 if __name__ == "__main__":

@@ -14,4 +14,4 @@ split:
 keypoints: [shutter_top, lens_front_center, grip_front, base_center, top_left_corner]
 regions: [shutter, grip, body, lens, top]
 demos: [demos/use.demo.yaml]
-weights: {}
+weights: {shape_model: weights/shape_model.safetensors}

@@ -14,4 +14,4 @@ split:
 keypoints: [blade_tip, shoulder_top, bow_end, hole_edge, bow_top_face_center]
 regions: [bow, blade]
 demos: [demos/use.demo.yaml]
-weights: {}
+weights: {shape_model: weights/shape_model.safetensors}

@@ -15,4 +15,4 @@ split:
 keypoints: [tip, cap_end_center, clip_top, clip_base, grip_top, grip_bottom]
 regions: [tip, grip, barrel, clip, cap_end]
 demos: [demos/use.demo.yaml]
-weights: {}
+weights: {shape_model: weights/shape_model.safetensors}
