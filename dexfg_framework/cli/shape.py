@@ -80,7 +80,8 @@ def cmd_eval(args) -> int:
     from dexfg_framework.shape.model import ShapeModel
 
     cat = registry("categories").category(args.category)
-    corr = Correspondence(ShapeModel.load(args.weights)) if args.weights else Correspondence.for_category(cat)
+    corr = (Correspondence(ShapeModel.load(args.weights), template_bounds=cat.instance(0).mesh.bounds.copy())
+            if args.weights else Correspondence.for_category(cat))
     res = evaluate_keypoints(cat, corr)
     if args.json:
         print(json.dumps(res, indent=2))

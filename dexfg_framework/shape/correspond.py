@@ -37,8 +37,11 @@ class Correspondence:
     mesh from a file already in the category frame) gets one inferred once and kept.
     """
 
-    def __init__(self, model: ShapeModel, n_candidates: int = 30_000, infer_steps: int = 400, seed: int = 0):
+    def __init__(self, model: ShapeModel, n_candidates: int = 30_000, infer_steps: int = 400, seed: int = 0,
+                 template_bounds=None):
         self.model = model.eval()
+        # the template instance's bounding box (metres): the warp prior when inferring new codes
+        self.template_bounds = template_bounds
         self.n_candidates = n_candidates
         self.infer_steps = infer_steps
         self.seed = seed
@@ -51,6 +54,7 @@ class Correspondence:
         if path is None:
             raise DexfgError(f"category {category.name!r} has no shape model (category.yaml weights.shape_model); "
                              f"train one with `dexfg train shape --category {category.name}`")
+        kw.setdefault("template_bounds", category.instance(0).mesh.bounds.copy())
         return cls(ShapeModel.load(path), **kw)
 
     def code(self, obj) -> torch.Tensor:
@@ -62,7 +66,8 @@ class Correspondence:
         else:
             from dexfg_framework.shape.train import infer_code_for_mesh
 
-            c = infer_code_for_mesh(self.model, obj, steps=self.infer_steps, seed=self.seed)
+            c = infer_code_for_mesh(self.model, obj, steps=self.infer_steps, seed=self.seed,
+                                    template_bounds=self.template_bounds)
         self._codes[obj.name] = c
         return c
 

@@ -211,10 +211,15 @@ def _save_checkpoint(path: Path, model, opt, sched, step: int, elapsed: float, h
 
 
 def infer_code(model: ShapeModel, points_n: torch.Tensor, sdf_n: torch.Tensor, steps: int = 400,
-               batch: int = 4096, lr: float = 5e-3, w_code: float = 1e-3, seed: int = 0) -> torch.Tensor:
+               batch: int = 4096, lr: float = 5e-3, w_code: float = 1e-3, seed: int = 0,
+               box: torch.Tensor | None = None, template_box: torch.Tensor | None = None,
+               w_warp: float = TrainConfig.w_warp) -> torch.Tensor:
     """A latent code for a new shape from (N, 3) normalised samples and their (N,) normalised SDF.
 
-    The network stays fixed; the code starts at the mean of the training codes.
+    The network stays fixed; the code starts at the mean of the training codes. Given the shape's
+    normalised bounding box ``box`` (2, 3) and the template instance's ``template_box``, the warp
+    prior of training (towards the box alignment) is applied here too, so an unseen shape is
+    warped the way training shapes were.
     """
     gen = torch.Generator().manual_seed(seed)
     code = model.codes.detach().mean(0).clone().requires_grad_()
@@ -226,8 +231,14 @@ def infer_code(model: ShapeModel, points_n: torch.Tensor, sdf_n: torch.Tensor, s
         for _ in range(steps):
             idx = torch.randint(0, points_n.shape[0], (min(batch, points_n.shape[0]),), generator=gen)
             x = points_n[idx]
-            pred = model.sdf_normalised(x, code.expand(x.shape[0], -1))
+            c = code.expand(x.shape[0], -1)
+            u = model.warp(x, c)
+            pred = model.template(u)
             loss = (clamp(pred, delta) - clamp(sdf_n[idx], delta)).abs().mean() + w_code * code.pow(2).sum()
+            if box is not None and template_box is not None:
+                near = sdf_n[idx].abs() < delta
+                prior = box_align(x[None], box[None], template_box)[0]
+                loss = loss + w_warp * (u[near] - prior[near]).pow(2).sum(-1).mean()
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -237,8 +248,17 @@ def infer_code(model: ShapeModel, points_n: torch.Tensor, sdf_n: torch.Tensor, s
     return code.detach()
 
 
-def infer_code_for_mesh(model: ShapeModel, obj, steps: int = 400, seed: int = 0) -> torch.Tensor:
-    """A latent code for an ObjectMesh (in the category's canonical frame) not seen in training."""
+def infer_code_for_mesh(model: ShapeModel, obj, steps: int = 400, seed: int = 0,
+                        template_bounds=None) -> torch.Tensor:
+    """A latent code for an ObjectMesh (in the category's canonical frame) not seen in training.
+
+    ``template_bounds`` (2, 3): the template instance's bounding box in metres, for the warp prior.
+    """
     cfg = SampleConfig(n_points=20_000)
     pts, sdf = sdf_samples(obj, model.scale, cfg, seed=seed)
-    return infer_code(model, torch.as_tensor(pts), torch.as_tensor(sdf), steps=steps, seed=seed)
+    box = tbox = None
+    if template_bounds is not None:
+        box = torch.as_tensor(obj.mesh.bounds / model.scale, dtype=torch.float32)
+        tbox = torch.as_tensor(np.asarray(template_bounds) / model.scale, dtype=torch.float32)
+    return infer_code(model, torch.as_tensor(pts), torch.as_tensor(sdf), steps=steps, seed=seed, box=box,
+                      template_box=tbox)

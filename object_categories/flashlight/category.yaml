@@ -14,4 +14,4 @@ split:
 keypoints: [lens_center, tail_center, switch_top, head_rim_top, head_rim_bottom, barrel_mid_bottom]
 regions: [head, barrel, switch, tail]
 demos: [demos/use.demo.yaml]
-weights: {}
+weights: {shape_model: weights/shape_model.safetensors}

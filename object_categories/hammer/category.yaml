@@ -14,4 +14,4 @@ split:
 keypoints: [butt_center, grip_top, handle_neck, face_center, head_top, claw_tip]
 regions: [handle, grip, head, face, claw]
 demos: [demos/use.demo.yaml]
-weights: {}
+weights: {shape_model: weights/shape_model.safetensors}

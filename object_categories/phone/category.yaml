@@ -14,4 +14,4 @@ split:
 keypoints: [screen_center, back_center, top_edge_center, bottom_edge_center, power_button, camera_bump]
 regions: [screen, back, side_left, side_right, top_edge, bottom_edge]
 demos: [demos/use.demo.yaml]
-weights: {}
+weights: {shape_model: weights/shape_model.safetensors}

@@ -14,4 +14,4 @@ split:
 keypoints: [blade_tip, pivot_top, thumb_ring_inner, thumb_ring_outer, finger_ring_inner, finger_ring_back]
 regions: [thumb_ring, finger_ring, blades, pivot]
 demos: [demos/use.demo.yaml]
-weights: {}
+weights: {shape_model: weights/shape_model.safetensors}
