@@ -4,10 +4,8 @@
 # and ring fingers' middle phalanges through the finger ring (pads on its upper inner edge), the index just in
 # front of the finger ring, its middle phalanx against the ring's front, the little finger curled behind.
 # Found by searching thumb/finger joint angles for an opposition where both ring holes can be threaded,
-# then fitting anchors to points in the ring holes (throwaway scripts outside DexFG). use.demo.yaml is this
-# pose polished with the author's loss plus a two-sided penetration term: `dexfg demo author` itself lets
-# the thin ring walls slip inside the thumb and ring-finger capsules (it only penalises hand samples inside
-# the object), see use.demo.yaml authoring.
+# then fitting anchors to points in the ring holes (throwaway scripts outside DexFG). use.demo.yaml is
+# `dexfg demo author use.start.yaml --out use.demo.yaml --steps 300` (two-sided penetration).
 schema_version: 1
 category: scissors
 instance: 0
