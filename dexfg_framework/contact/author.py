@@ -19,7 +19,7 @@ import torch
 
 from dexfg_framework import canonical
 from dexfg_framework.errors import DexfgError
-from dexfg_framework.geometry.transforms import matrix_to_quaternion, quaternion_to_matrix
+from dexfg_framework.geometry.transforms import axis_angle_to_matrix, matrix_to_quaternion, quaternion_to_matrix
 
 
 @dataclass
@@ -58,18 +58,6 @@ class AuthorResult:
 
 #: Hand samples per targeted segment used by the attraction term.
 _SEGMENT_SAMPLES = 128
-
-
-def _axis_angle_to_matrix(r: torch.Tensor) -> torch.Tensor:
-    """(B, 3) axis-angle -> (B, 3, 3) (Rodrigues; smooth at 0)."""
-    theta = r.norm(dim=-1, keepdim=True).clamp_min(1e-9)
-    k = r / theta
-    K = torch.zeros(*r.shape[:-1], 3, 3, dtype=r.dtype, device=r.device)
-    K[..., 0, 1], K[..., 0, 2], K[..., 1, 0] = -k[..., 2], k[..., 1], k[..., 2]
-    K[..., 1, 2], K[..., 2, 0], K[..., 2, 1] = -k[..., 0], -k[..., 1], k[..., 0]
-    s, c = torch.sin(theta)[..., None], torch.cos(theta)[..., None]
-    eye = torch.eye(3, dtype=r.dtype, device=r.device).expand_as(K)
-    return eye + s * K + (1 - c) * K @ K
 
 
 def _target_points(model, key: str):
@@ -133,7 +121,7 @@ def author_grasp(model, obj, targets: dict[str, str], q_start: torch.Tensor, wri
 
     def evaluate(q, r, t):
         W = torch.zeros(B, 4, 4, dtype=dtype)
-        W[:, :3, :3] = R0 @ _axis_angle_to_matrix(r)
+        W[:, :3, :3] = R0 @ axis_angle_to_matrix(r)
         W[:, :3, 3] = t
         W[:, 3, 3] = 1
         T = model.forward_kinematics(q, W)

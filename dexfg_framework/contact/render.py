@@ -33,6 +33,15 @@ def _fibonacci_directions(n: int) -> np.ndarray:
     return np.stack([r * np.cos(phi), r * np.sin(phi), z], 1)
 
 
+def _contact_camera(maps) -> tuple[float, float]:
+    """Elevation and azimuth of the direction that sees the most contact of ContactMaps (contact-weighted
+    facing normals), a little above."""
+    weight = maps.object_contact if maps.object_in_contact.any() else np.ones(len(maps.object_points))
+    dirs = _fibonacci_directions(64)
+    score = (weight[:, None] * np.clip(maps.object_normals @ dirs.T, 0, None)).sum(0)
+    return _camera(dirs[int(np.argmax(score))] + np.array([0.0, 0.0, 0.2]))
+
+
 def _hand_faces(hand):
     cols = np.array([canonical.SEGMENT_COLORS[canonical.SEGMENTS[s]] if s >= 0 else _UNLABELLED
                      for s in hand.triangle_segment])
@@ -54,12 +63,7 @@ def render_contact(maps, obj, hand, out: str | Path, title: str = "", size: floa
     obj_tris = mesh_triangles(obj.mesh)
     centres = obj_tris.mean(1)
     _, nearest = cKDTree(maps.object_points).query(centres)
-    # camera: the direction that sees the most contact (contact-weighted facing normals), a little above
-    weight = maps.object_contact if maps.object_in_contact.any() else np.ones(len(maps.object_points))
-    dirs = _fibonacci_directions(64)
-    score = (weight[:, None] * np.clip(maps.object_normals @ dirs.T, 0, None)).sum(0)
-    view = dirs[int(np.argmax(score))] + np.array([0.0, 0.0, 0.2])
-    elev, azim = _camera(view)
+    elev, azim = _contact_camera(maps)
 
     contact_cols = matplotlib.colormaps["inferno"](0.15 + 0.85 * maps.object_contact[nearest])[:, :3]
     seg = maps.object_segment[nearest]
@@ -143,11 +147,7 @@ def render_knuckle_maps(items: list[tuple[str, object, object]], out: str | Path
     import matplotlib.pyplot as plt
     from matplotlib.patches import Patch
 
-    first = items[0][1]
-    weight = first.object_contact if first.object_in_contact.any() else np.ones(len(first.object_points))
-    dirs = _fibonacci_directions(64)
-    score = (weight[:, None] * np.clip(first.object_normals @ dirs.T, 0, None)).sum(0)
-    elev, azim = _camera(dirs[int(np.argmax(score))] + np.array([0.0, 0.0, 0.2]))
+    elev, azim = _contact_camera(items[0][1])
     fig = plt.figure(figsize=(len(items) * size, size + 0.9), dpi=100)
     present: set[int] = set()
     for k, (label, maps, obj) in enumerate(items):

@@ -88,3 +88,15 @@ def quaternion_distance(q1: Tensor, q2: Tensor) -> Tensor:
     q2 = q2 / q2.norm(dim=-1, keepdim=True)
     d = (q1 * q2).sum(-1).abs().clamp(max=1.0 - 1e-7)
     return 2 * torch.arccos(d)
+
+
+def axis_angle_to_matrix(r: torch.Tensor) -> torch.Tensor:
+    """(B, 3) axis-angle -> (B, 3, 3), smooth at 0."""
+    theta2 = (r * r).sum(-1, keepdim=True)
+    theta = torch.sqrt(theta2 + 1e-12)
+    K = torch.zeros(r.shape[0], 3, 3, dtype=r.dtype, device=r.device)
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -r[:, 2], r[:, 1], -r[:, 0]
+    K = K - K.transpose(1, 2)
+    s = (torch.sin(theta) / theta)[..., None]
+    c = ((1 - torch.cos(theta)) / (theta2 + 1e-12))[..., None]
+    return torch.eye(3, dtype=r.dtype, device=r.device) + s * K + c * K @ K

@@ -79,12 +79,12 @@ def finger_contact_counts(maps) -> dict[str, int]:
     return counts
 
 
-def _rename_finger(joint: str, finger_map_inv: dict[str, str]) -> str | None:
+def _rename_finger(joint: str, finger_map: dict[str, str]) -> str | None:
     """Canonical robot joint -> the human joint it copies (None if its finger plays no one)."""
     finger, rest = joint.split("_", 1)
-    if finger not in finger_map_inv:
+    if finger not in finger_map:
         return None
-    return f"{finger_map_inv[finger]}_{rest}"
+    return f"{finger_map[finger]}_{rest}"
 
 
 def map_grasp(human, q_human: torch.Tensor, robot, finger_map: dict[str, str] | None = None,
@@ -116,11 +116,10 @@ def map_grasp(human, q_human: torch.Tensor, robot, finger_map: dict[str, str] | 
     target = -kp_h[[p[1] for p in pairs]]  # F_i: from the keypoint to the palm origin
 
     human_canon = human.to_canonical(q_human.to(dtype))
-    inv = {r: h for r, h in finger_map.items()}
     rows, cols_scale, offsets, goals = [], [], [], []
     names = robot.joint_names
     for joint, entry in robot.spec.joint_map.items():
-        src = _rename_finger(entry.canonical, inv) if entry.canonical.split("_")[0] in canonical.FINGERS else None
+        src = _rename_finger(entry.canonical, finger_map) if entry.canonical.split("_")[0] in canonical.FINGERS else None
         if src is None or src not in human_canon:
             continue
         rows.append(names.index(joint))

@@ -19,17 +19,6 @@ from dexfg_framework.errors import DexfgError
 from dexfg_framework.shape.model import ShapeModel
 
 
-def project_to_template(model: ShapeModel, u: torch.Tensor, steps: int = 2) -> torch.Tensor:
-    """(N, 3) template-space points -> the nearby points of the template's zero level set."""
-    for _ in range(steps):
-        u = u.detach().requires_grad_()
-        d = model.template(u)
-        (g,) = torch.autograd.grad(d.sum(), u)
-        with torch.no_grad():
-            u = u - d[:, None] * g / g.pow(2).sum(-1, keepdim=True).clamp_min(1e-8)
-    return u.detach()
-
-
 class Correspondence:
     """Correspondence between instances of one category through a trained :class:`ShapeModel`.
 
@@ -71,20 +60,12 @@ class Correspondence:
         self._codes[obj.name] = c
         return c
 
-    def to_template(self, obj, points: np.ndarray, project: bool = False) -> np.ndarray:
-        """(N, 3) surface points of ``obj`` (metres) -> (N, 3) template-space points (normalised units).
-
-        With ``project`` the warped points are moved onto the template's zero level set along its
-        gradient (two Newton steps). Off by default: near thin features (a mug's rim) the learned
-        template is not a true distance field and the projection jumps.
-        """
+    def to_template(self, obj, points: np.ndarray) -> np.ndarray:
+        """(N, 3) surface points of ``obj`` (metres) -> (N, 3) template-space points (normalised units)."""
         code = self.code(obj)
         x = torch.as_tensor(np.asarray(points), dtype=torch.float32)
         with torch.no_grad():
-            u = self.model.to_template(x, code)
-        if project:
-            u = project_to_template(self.model, u)
-        return u.numpy()
+            return self.model.to_template(x, code).numpy()
 
     def _candidates(self, obj):
         if obj.name not in self._surface:

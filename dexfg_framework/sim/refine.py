@@ -49,14 +49,28 @@ def _penetration(m, d, idx) -> tuple[float, int]:
     return deepest, n
 
 
-def _set_palm(m, d, idx, model, W_palm: np.ndarray) -> None:
+def _root_pose(model, W_palm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Position and wxyz quaternion of the hand's root body for palm pose (4, 4) ``W_palm``."""
     import mujoco
 
     T_root = W_palm @ np.linalg.inv(model.T_root_palm)
     q = np.zeros(4)
     mujoco.mju_mat2Quat(q, np.ascontiguousarray(T_root[:3, :3]).reshape(-1))
-    d.mocap_pos[idx.mocap_id] = T_root[:3, 3]
-    d.mocap_quat[idx.mocap_id] = q
+    return T_root[:3, 3], q
+
+
+def _set_palm(m, d, idx, model, W_palm: np.ndarray) -> None:
+    """Move the mocap body (the hand's weld target) to palm pose ``W_palm``."""
+    d.mocap_pos[idx.mocap_id], d.mocap_quat[idx.mocap_id] = _root_pose(model, W_palm)
+
+
+def _place_hand(m, d, idx, model, q: np.ndarray, W_palm: np.ndarray) -> None:
+    """Put the hand kinematically at actuated joints (Ja,) ``q`` and palm pose ``W_palm``."""
+    import mujoco
+
+    d.qpos[idx.hand_joint_qpos] = model.full_joint_angles(torch.as_tensor(q)[None])[0].numpy()
+    root_q = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "h_free")]
+    d.qpos[root_q:root_q + 3], d.qpos[root_q + 3:root_q + 7] = _root_pose(model, W_palm)
 
 
 def _palm_pose(m, d, idx, model) -> np.ndarray:
@@ -74,16 +88,10 @@ def refine_grasp(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: RefineCo
     m, idx = build_scene(model, obj, object_free=False, gravity=False, timestep=cfg.timestep)
     d = mujoco.MjData(m)
     q_t = q.detach().double()
-    full_t = model.full_joint_angles(q_t)[0].numpy()
     W = wrist.detach().double()[0].numpy()
 
     # penetration of the optimised grasp itself, placed kinematically
-    d.qpos[idx.hand_joint_qpos] = full_t
-    T_root = W @ np.linalg.inv(model.T_root_palm)
-    quat = np.zeros(4)
-    mujoco.mju_mat2Quat(quat, np.ascontiguousarray(T_root[:3, :3]).reshape(-1))
-    root_q = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "h_free")]
-    d.qpos[root_q:root_q + 3], d.qpos[root_q + 3:root_q + 7] = T_root[:3, 3], quat
+    _place_hand(m, d, idx, model, q_t[0].numpy(), W)
     mujoco.mj_forward(m, d)
     pen_before, _ = _penetration(m, d, idx)
 
@@ -93,10 +101,7 @@ def refine_grasp(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: RefineCo
     W_start = W.copy()
     W_start[:3, 3] -= cfg.backoff * W[:3, 2]
     mujoco.mj_resetData(m, d)
-    d.qpos[idx.hand_joint_qpos] = model.full_joint_angles(torch.as_tensor(q_start)[None])[0].numpy()
-    T_root = W_start @ np.linalg.inv(model.T_root_palm)
-    mujoco.mju_mat2Quat(quat, np.ascontiguousarray(T_root[:3, :3]).reshape(-1))
-    d.qpos[root_q:root_q + 3], d.qpos[root_q + 3:root_q + 7] = T_root[:3, 3], quat
+    _place_hand(m, d, idx, model, q_start, W_start)
     _set_palm(m, d, idx, model, W_start)
     d.ctrl[:] = q_start
     mujoco.mj_forward(m, d)

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
+from dexfg_framework.geometry.transforms import axis_angle_to_matrix
 from dexfg_framework.synth.losses import LossWeights, grasp_losses
 
 
@@ -47,18 +48,6 @@ class OptimResult:
         ok = np.abs(h - final) <= tol * max(abs(final), 1e-9)
         bad = np.flatnonzero(~ok)
         return int(bad[-1] + 1) if len(bad) else 0
-
-
-def axis_angle_to_matrix(r: torch.Tensor) -> torch.Tensor:
-    """(B, 3) axis-angle -> (B, 3, 3), smooth at 0."""
-    theta2 = (r * r).sum(-1, keepdim=True)
-    theta = torch.sqrt(theta2 + 1e-12)
-    K = torch.zeros(r.shape[0], 3, 3, dtype=r.dtype, device=r.device)
-    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -r[:, 2], r[:, 1], -r[:, 0]
-    K = K - K.transpose(1, 2)
-    s = (torch.sin(theta) / theta)[..., None]
-    c = ((1 - torch.cos(theta)) / (theta2 + 1e-12))[..., None]
-    return torch.eye(3, dtype=r.dtype, device=r.device) + s * K + c * K @ K
 
 
 def optimize_grasp(model, target, q0: torch.Tensor, wrist0: torch.Tensor, cfg: OptimConfig = OptimConfig(),
