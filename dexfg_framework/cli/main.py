@@ -7,7 +7,7 @@ import sys
 
 def build_parser() -> argparse.ArgumentParser:
     from dexfg_framework import __version__
-    from dexfg_framework.cli import categories, contact, hands, shape, synth
+    from dexfg_framework.cli import categories, contact, evaluate, hands, shape, synth
 
     parser = argparse.ArgumentParser(prog="dexfg", description="DexFG: functional dexterous grasp synthesis")
     parser.add_argument("--version", action="version", version=f"dexfg {__version__}")
@@ -17,6 +17,7 @@ def build_parser() -> argparse.ArgumentParser:
     contact.add_parser(sub)
     shape.add_parser(sub)
     synth.add_parser(sub)
+    evaluate.add_parser(sub)
     return parser
 
 

@@ -13,8 +13,12 @@ def add_parser(sub) -> None:
     s.add_argument("--objects", type=int, help="the first N instances")
     s.add_argument("--seeds", type=int, default=None, help="grasps optimised together per object (default 5)")
     s.add_argument("--steps", type=int, default=None, help="optimisation steps (default 200)")
+    s.add_argument("--planner", default=None,
+                   help="grasp planner: dexfg (default), dexpilot, graspit, contactgrasp, or a plugin's")
+    s.add_argument("--grasps", type=int, default=None, help="grasps kept per object (default 1)")
     s.add_argument("--init", choices=["mapping", "mean", "direct", "fingertip"], default=None)
-    s.add_argument("--off", nargs="+", default=(), metavar="WEIGHT", help="loss weights set to 0 (ablations)")
+    s.add_argument("--off", nargs="+", default=(), metavar="TERM",
+                   help="loss terms (L_C, L_A, L_G, L_IP, L_SP) or weights set to 0 (ablations)")
     s.add_argument("--no-refine", action="store_true", help="skip the MuJoCo refinement")
     s.add_argument("--seed", type=int, default=None)
     s.add_argument("--render", action="store_true", help="a PNG per object under OUT/renders/")
@@ -42,9 +46,11 @@ def cmd_synth(args) -> int:
     reg.hands()
     cat = reg.category(args.category)
     reg.hand(args.hand)  # a clear error for an unknown hand before any work
+    if args.planner:
+        reg.planner(args.planner)
     idx = instance_list(cat, args.instances, args.objects)
     cfg = config_with(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
-                      seed=args.seed, off=tuple(args.off))
+                      seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps)
     from tqdm import tqdm
 
     bar = {"b": None}
@@ -61,7 +67,7 @@ def cmd_synth(args) -> int:
         bar["b"].close()
     s = ds.summary()
     print(f"{args.out}: {s['records']} grasps of {s['hand']} on {s['category']} "
-          f"({len(s['instances'])} instances), mean {s['mean_seconds']} s per object")
+          f"({len(s['instances'])} instances, planner {cfg.planner}), mean {s['mean_seconds']} s per object")
     return 0
 
 

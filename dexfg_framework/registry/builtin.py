@@ -49,3 +49,10 @@ def dexfg_register_shape_generators() -> list[type]:
     from dexfg_framework.objects.generators import BUILTIN_GENERATORS
 
     return list(BUILTIN_GENERATORS)
+
+
+@hookimpl
+def dexfg_register_planners() -> list[type]:
+    from dexfg_framework.planners import BUILTIN_PLANNERS
+
+    return list(BUILTIN_PLANNERS)

@@ -46,3 +46,9 @@ def dexfg_register_shape_generators() -> list[type]:
     """Return procedural shape generator classes (subclasses of
     :class:`dexfg_framework.objects.generator.ShapeGenerator`), found by their ``name`` from a
     ``category.yaml``'s ``generator.name``."""
+
+
+@hookspec
+def dexfg_register_planners() -> list[type]:
+    """Return grasp planner classes (subclasses of :class:`dexfg_framework.planners.Planner`), found by
+    their ``name`` (``dexfg synth --planner NAME``). Two plugins giving the same name is an error."""

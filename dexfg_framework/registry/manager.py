@@ -131,6 +131,28 @@ class Registry:
             self._cache["generators"] = gens
         return self._cache["generators"]
 
+    def planners(self) -> dict[str, type]:
+        """name -> grasp planner class (DexFG's own and the baselines, plus any plugin's)."""
+        if "planners" not in self._cache:
+            from dexfg_framework.planners.base import Planner
+
+            found: dict[str, type] = {}
+            for plugin, cls in self._collect("dexfg_register_planners"):
+                if not (isinstance(cls, type) and issubclass(cls, Planner) and cls.name):
+                    self.problems.append(f"plugin {plugin!r}: dexfg_register_planners returned {cls!r}, "
+                                         "not a Planner subclass with a name")
+                    continue
+                if cls.name in found and found[cls.name] is not cls:
+                    raise DuplicateNameError(f"planner {cls.name!r} is provided twice ({found[cls.name].__module__} "
+                                             f"and {cls.__module__}); uninstall or disable one")
+                found[cls.name] = cls
+            self._cache["planners"] = dict(sorted(found.items()))
+        return self._cache["planners"]
+
+    def planner(self, name: str) -> type:
+        """The planner class ``name``; an unknown name lists the installed ones."""
+        return self._lookup("planner", name, self.planners())
+
     def categories(self) -> dict:
         """name -> :class:`~dexfg_framework.objects.category.Category`, sorted by name."""
         if "categories" not in self._cache:

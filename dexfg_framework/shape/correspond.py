@@ -9,6 +9,7 @@ another instance this way.
 """
 from __future__ import annotations
 
+import os
 from dataclasses import replace
 
 import numpy as np
@@ -53,11 +54,37 @@ class Correspondence:
         if obj.name in self.model.instances:
             c = self.model.codes[self.model.instances.index(obj.name)].detach()
         else:
-            from dexfg_framework.shape.train import infer_code_for_mesh
-
-            c = infer_code_for_mesh(self.model, obj, steps=self.infer_steps, seed=self.seed,
-                                    template_bounds=self.template_bounds)
+            c = self._inferred_code(obj)
         self._codes[obj.name] = c
+        return c
+
+    def _inferred_code(self, obj) -> torch.Tensor:
+        """Infer ``obj``'s code (deterministic under the seed), memoised on disk by the network's
+        weights, the mesh, the steps, the seed and the template bounds (DEXFG_CACHE/codes)."""
+        import hashlib
+
+        from dexfg_framework.objects.mesh import cache_dir
+        from dexfg_framework.shape.train import infer_code_for_mesh
+
+        h = hashlib.sha256()
+        for t in self.model.state_dict().values():
+            h.update(t.detach().cpu().contiguous().numpy().tobytes())
+        h.update(np.ascontiguousarray(obj.mesh.vertices, dtype=np.float64).tobytes())
+        h.update(np.ascontiguousarray(obj.mesh.faces, dtype=np.int64).tobytes())
+        bounds = None if self.template_bounds is None else np.asarray(self.template_bounds, np.float64)
+        h.update(f"{self.infer_steps},{self.seed},{None if bounds is None else bounds.tolist()},v1".encode())
+        path = cache_dir() / "codes" / f"{h.hexdigest()[:32]}.npy"
+        if path.is_file():
+            try:
+                return torch.as_tensor(np.load(path, allow_pickle=False))
+            except (OSError, ValueError):
+                pass
+        c = infer_code_for_mesh(self.model, obj, steps=self.infer_steps, seed=self.seed,
+                                template_bounds=self.template_bounds).detach()
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(path.name + f".{os.getpid()}.tmp.npy")
+        np.save(tmp, c.numpy())
+        os.replace(tmp, path)
         return c
 
     def to_template(self, obj, points: np.ndarray) -> np.ndarray:

@@ -119,7 +119,7 @@ def hand_mjcf(model, prefix: str = "h_") -> tuple[str, str, str, str]:
         return "".join(out)
 
     def body(link: str, joint=None) -> str:
-        attrs = f'name={quoteattr(prefix + link)}'
+        attrs = f'name={quoteattr(prefix + link)} gravcomp="1"'
         inner = geoms(link)
         if joint is not None:
             T = joint.T_parent_child
@@ -140,7 +140,7 @@ def hand_mjcf(model, prefix: str = "h_") -> tuple[str, str, str, str]:
 
     T_root_palm = model.T_root_palm
     worldbody = (f'<body name="{prefix}mocap" mocap="true"/>'
-                 f'<body name="{prefix}root_frame">{""}<freejoint name="{prefix}free"/>'
+                 f'<body name="{prefix}root_frame" gravcomp="1"><freejoint name="{prefix}free"/>'
                  f'{body(urdf.root)}</body>')
     del T_root_palm
     eq = [f'<weld body1="{prefix}mocap" body2="{prefix}root_frame" solref="0.01 1"/>']
@@ -165,8 +165,13 @@ def hand_mjcf(model, prefix: str = "h_") -> tuple[str, str, str, str]:
 
 
 def build_scene(model, obj, object_free: bool = False, gravity: bool = False, timestep: float = 0.002,
-                friction: float | None = None):
-    """Compile a MuJoCo scene of ``model`` (HandModel) and ``obj`` (ObjectMesh). Returns (MjModel, SceneIndex)."""
+                friction: float | None = None, object_mass: float = OBJECT_MASS, table_z: float | None = None):
+    """Compile a MuJoCo scene of ``model`` (HandModel) and ``obj`` (ObjectMesh). Returns (MjModel, SceneIndex).
+
+    ``table_z``: a table plane at this height that supports the object only (the hand passes
+    through it: grasps are evaluated without the arm and its motion planning). The hand's bodies
+    are gravity-compensated (an arm would hold them); the object is not.
+    """
     import mujoco
 
     assets, hand_body, equality, tail = hand_mjcf(model)
@@ -177,12 +182,15 @@ def build_scene(model, obj, object_free: bool = False, gravity: bool = False, ti
         import trimesh
 
         vols.append(abs(trimesh.Trimesh(v, f, process=False).volume) or 1e-9)
-    density = OBJECT_MASS / max(sum(vols), 1e-12)
+    density = object_mass / max(sum(vols), 1e-12)
     obj_assets, obj_geoms = [], []
     for k, (v, f) in enumerate(pieces):
         obj_assets.append(f'<mesh name="obj_piece{k}" vertex="{_fmt(v)}" face="{_fmt(f)}"/>')
         obj_geoms.append(f'<geom name="obj_g{k}" type="mesh" mesh="obj_piece{k}" class="object" density="{density:.6g}"/>')
     joint = '<freejoint name="obj_free"/>' if object_free else ""
+    # contact bits: hand 1, object 3, table 2 -> hand-object and object-table collide, hand-table do not
+    table = "" if table_z is None else (f'<geom name="table" type="plane" size="1 1 0.01" pos="0 0 {table_z:.6g}" '
+                                        f'contype="2" conaffinity="2" friction="{_fmt(fr)}"/>')
     xml = f"""<mujoco model="dexfg_scene">
   <compiler angle="radian" autolimits="true" boundmass="0.0001" boundinertia="1e-9"/>
   <option timestep="{timestep}" gravity="0 0 {-9.81 if gravity else 0.0}" cone="elliptic" impratio="10"
@@ -190,10 +198,11 @@ def build_scene(model, obj, object_free: bool = False, gravity: bool = False, ti
   <default>
     <default class="hand"><geom density="{HAND_DENSITY}" friction="{_fmt(fr)}" condim="4" solref="0.004 1"
       solimp="0.95 0.99 0.001" margin="0.0005"/></default>
-    <default class="object"><geom friction="{_fmt(fr)}" condim="4" solref="0.004 1" solimp="0.95 0.99 0.001"/></default>
+    <default class="object"><geom friction="{_fmt(fr)}" condim="4" solref="0.004 1" solimp="0.95 0.99 0.001"
+      contype="3" conaffinity="3"/></default>
   </default>
   <asset>{assets}{''.join(obj_assets)}</asset>
-  <worldbody>{hand_body}<body name="object">{joint}{''.join(obj_geoms)}</body></worldbody>
+  <worldbody>{table}{hand_body}<body name="object">{joint}{''.join(obj_geoms)}</body></worldbody>
   <equality>{equality}</equality>
   {tail}
 </mujoco>"""
@@ -205,6 +214,6 @@ def build_scene(model, obj, object_free: bool = False, gravity: bool = False, ti
     mocap = m.body_mocapid[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "h_mocap")]
     geom_body = m.geom_bodyid
     obj_geoms_ids = np.flatnonzero(geom_body == obj_body)
-    hand_geoms_ids = np.array([g for g in range(m.ngeom) if geom_body[g] != obj_body])
+    hand_geoms_ids = np.array([g for g in range(m.ngeom) if geom_body[g] not in (obj_body, 0)])
     return m, SceneIndex(jq, list(model.actuated_joint_names), int(mocap), int(obj_body), obj_q, int(root),
                          hand_geoms_ids, obj_geoms_ids)

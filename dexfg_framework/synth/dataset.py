@@ -116,6 +116,7 @@ class GraspDataset:
         refined = [r for r in recs if r.get("refined")]
         return {"folder": str(self.folder), "hand": self.manifest.get("hand"),
                 "category": self.manifest.get("category"), "records": len(recs),
+                "planner": (self.manifest.get("config") or {}).get("planner", "dexfg"),
                 "instances": sorted({r["instance"] for r in recs}),
                 "planned_instances": self.manifest.get("instances"),
                 "framework_version": self.manifest.get("framework_version"),

@@ -40,10 +40,19 @@ class OptimResult:
     best_seed: int
     history: np.ndarray  # (steps + 1, seeds) total loss per step
     seconds: float
+    q_all: torch.Tensor | None = None  # (seeds, Ja) every optimised grasp
+    wrist_all: torch.Tensor | None = None  # (seeds, 4, 4)
+    loss_all: np.ndarray | None = None  # (seeds,) their total losses
+    terms_all: dict[str, np.ndarray] | None = None  # every term, (seeds,) each
 
-    def convergence_step(self, tol: float = 0.01) -> int:
-        """First step where the best seed's loss is within ``tol`` (relative) of its final value."""
-        h = self.history[:, self.best_seed]
+    def ranked(self) -> list[int]:
+        """Seed indices from the lowest final loss to the highest."""
+        return [int(i) for i in np.argsort(self.loss_all, kind="stable")]
+
+    def convergence_step(self, tol: float = 0.01, seed: int | None = None) -> int:
+        """First step where a seed's (default: the best seed's) loss stays within ``tol`` (relative)
+        of its final value."""
+        h = self.history[:, self.best_seed if seed is None else seed]
         final = h[-1]
         ok = np.abs(h - final) <= tol * max(abs(final), 1e-9)
         bad = np.flatnonzero(~ok)
@@ -52,7 +61,8 @@ class OptimResult:
 
 def optimize_grasp(model, target, q0: torch.Tensor, wrist0: torch.Tensor, cfg: OptimConfig = OptimConfig(),
                    seed: int = 0) -> OptimResult:
-    """Optimise ``cfg.seeds`` perturbed copies of the (1, Ja) / (1, 4, 4) initial grasp together."""
+    """Optimise ``cfg.seeds`` perturbed copies of the (1, Ja) / (1, 4, 4) initial grasp together
+    (or, given (seeds, Ja) / (seeds, 4, 4), those starts as they are)."""
     t0 = time.perf_counter()
     dtype = torch.float32
     gen = torch.Generator().manual_seed(seed)
@@ -64,6 +74,8 @@ def optimize_grasp(model, target, q0: torch.Tensor, wrist0: torch.Tensor, cfg: O
     dr = torch.randn(B, 3, generator=gen) * cfg.jitter_angle
     dt = torch.randn(B, 3, generator=gen) * cfg.jitter_position
     dq[0], dr[0], dt[0] = 0, 0, 0
+    if q0.shape[0] == B > 1:  # one start per seed given (e.g. sampled grasps): no jitter
+        dq.zero_(), dr.zero_(), dt.zero_()
     q = torch.maximum(torch.minimum(q_init + dq, hi), lo).requires_grad_()
     r = dr.clone().requires_grad_()
     t = (W_init[:, :3, 3] + dt).requires_grad_()
@@ -94,4 +106,5 @@ def optimize_grasp(model, target, q0: torch.Tensor, wrist0: torch.Tensor, cfg: O
     best = int(terms["total"].argmin())
     return OptimResult(q[best:best + 1].detach().clone(), W[best:best + 1].clone(),
                        {k: float(v[best]) for k, v in terms.items()}, float(terms["total"][best]), best,
-                       np.stack(history), time.perf_counter() - t0)
+                       np.stack(history), time.perf_counter() - t0, q.detach().clone(), W.clone(),
+                       terms["total"].numpy().copy(), {k: v.numpy().copy() for k, v in terms.items()})

@@ -21,7 +21,7 @@ from dexfg_framework.errors import DexfgError
 from dexfg_framework.retarget.mapping import MappingConfig, finger_assignment, finger_contact_counts, map_grasp
 from dexfg_framework.sim.refine import RefineConfig
 from dexfg_framework.synth.losses import LossWeights
-from dexfg_framework.synth.optimize import OptimConfig, optimize_grasp
+from dexfg_framework.synth.optimize import OptimConfig
 from dexfg_framework.synth.target import make_target
 
 Init = Literal["mapping", "mean", "direct", "fingertip"]
@@ -29,6 +29,8 @@ Init = Literal["mapping", "mean", "direct", "fingertip"]
 
 @dataclass(frozen=True)
 class SynthConfig:
+    planner: str = "dexfg"  # a registered planner (dexfg, dexpilot, graspit, contactgrasp, or a plugin's)
+    grasps: int = 1  # grasps kept per object (the best ones of the planner's ranking)
     init: Init = "mapping"  # the paper's mapping, or an ablation init
     refine: bool = True
     seed: int = 0
@@ -81,6 +83,7 @@ class Synthesizer:
         self.maps = extract_contact(self.demo.object, self.demo.hand)
         self.finger_map = finger_assignment(self.model, finger_contact_counts(self.maps))
         self._corr = None
+        self._planner = None
         self.scale = float(self.model.spec.object_scale)
 
     @property
@@ -119,8 +122,24 @@ class Synthesizer:
                          "evaluations": res.evaluations, "status": res.status})
         return q, info
 
+    def planner(self):
+        if self._planner is None:
+            self._planner = self.registry.planner(self.cfg.planner)(self.cfg)
+        return self._planner
+
     def synthesize_one(self, instance, render: str | Path | None = None) -> dict:
-        """One grasp record for an instance (index or name) of the category."""
+        """The first (best) grasp record for an instance (index or name) of the category."""
+        return self.synthesize_object(instance, render=render)[0]
+
+    def record_keys(self, name: str) -> list[str]:
+        """Dataset keys of an instance's records: its name, or ``name#k`` for several grasps."""
+        return [name] if self.cfg.grasps == 1 else [f"{name}#{k}" for k in range(self.cfg.grasps)]
+
+    def synthesize_object(self, instance, render: str | Path | None = None) -> list[dict]:
+        """``config.grasps`` grasp records for an instance, best first (``render``: PNG of the best)."""
+        from dexfg_framework.planners.base import PlanProblem
+        from dexfg_framework.synth.losses import grasp_losses
+
         t0 = time.perf_counter()
         obj = self.category.instance(instance)
         maps = self.contact_for(obj)
@@ -134,43 +153,64 @@ class Synthesizer:
             c_src = self.maps.object_points[self.maps.object_in_contact].mean(0)
             c_dst = maps.object_points[maps.object_in_contact].mean(0) if maps.object_in_contact.any() else c_src
             W0[0, :3, 3] += torch.as_tensor((c_dst - c_src) * self.scale)
-        res = optimize_grasp(self.model, target, q0.float(), W0.float(), self.cfg.optim, seed=self.cfg.seed)
+        problem = PlanProblem(self.model, target, q0.double(), W0, self.demo.hand_model, self.demo.q.double(),
+                              self.finger_map, self.scale, self.cfg)
+        planned = self.planner().plan(problem, self.cfg.grasps, self.cfg.seed)
         t_opt = time.perf_counter()
-        q_opt, W_opt = res.q.double(), res.wrist.double()
-        record = {"key": obj.name, "hand": self.model.name, "hand_spec_hash": self.model.description.spec_hash(),
-                  "category": self.category.name, "instance": obj.name, "instance_index": obj.index,
-                  "scale": self.scale, "demo": self.demo.path.name, "finger_map": self.finger_map,
-                  "mapping": map_info, "losses": {k: round(v, 6) for k, v in res.terms.items()},
-                  "best_seed": res.best_seed, "convergence_step": res.convergence_step(),
-                  "loss_start": round(float(res.history[0].min()), 6),
-                  "loss_curve": [round(float(v), 4) for v in res.history.min(1)]}
-        aq, fq = _joints(self.model, q_opt)
-        record["optimized"] = {"q": aq, "q_full": fq, "wrist": _pose(W_opt)}
-        q_final, W_final = q_opt, W_opt
-        if self.cfg.refine:
-            from dexfg_framework.sim.refine import refine_grasp
+        base = {"hand": self.model.name, "hand_spec_hash": self.model.description.spec_hash(),
+                "category": self.category.name, "instance": obj.name, "instance_index": obj.index,
+                "scale": self.scale, "demo": self.demo.path.name, "finger_map": self.finger_map,
+                "planner": self.cfg.planner, "mapping": map_info, "demo_wrist": _pose(W0)}
+        records = []
+        t_refine = 0.0
+        for k, (key, g) in enumerate(zip(self.record_keys(obj.name), planned)):
+            q_opt, W_opt = g.q.double(), g.wrist.double()
+            with torch.no_grad():
+                terms = grasp_losses(self.model, q_opt.float(), W_opt.float(), target, q0.float(),
+                                     W0.float(), self.cfg.optim.weights)
+            info = dict(g.info)
+            record = {"key": key, **base, "grasp_index": k, "planner_score": round(g.score, 6),
+                      "losses": {n: round(float(v[0]), 6) for n, v in terms.items()}}
+            for field_name in ("convergence_step", "loss_start", "loss_curve"):
+                if field_name in info:
+                    record[field_name] = info.pop(field_name)
+            if "seed_index" in info:
+                record["best_seed"] = info.pop("seed_index")
+            info.pop("losses", None)
+            record["planner_info"] = info
+            aq, fq = _joints(self.model, q_opt)
+            record["optimized"] = {"q": aq, "q_full": fq, "wrist": _pose(W_opt)}
+            q_final, W_final = q_opt, W_opt
+            if self.cfg.refine:
+                from dexfg_framework.sim.refine import refine_grasp
 
-            rr = refine_grasp(self.model, target.obj, q_opt, W_opt, self.cfg.refinement)
-            aq, fq = _joints(self.model, rr.q)
-            record["refined"] = {"q": aq, "q_full": fq, "wrist": _pose(rr.wrist),
-                                 "penetration_before_mm": round(rr.penetration_before * 1000, 3),
-                                 "penetration_after_mm": round(rr.penetration_after * 1000, 3),
-                                 "contacts": rr.contacts}
-            q_final, W_final = rr.q, rr.wrist
-        else:
-            record["refined"] = None
+                rr = refine_grasp(self.model, target.obj, q_opt, W_opt, self.cfg.refinement)
+                t_refine += rr.seconds
+                aq, fq = _joints(self.model, rr.q)
+                record["refined"] = {"q": aq, "q_full": fq, "wrist": _pose(rr.wrist),
+                                     "penetration_before_mm": round(rr.penetration_before * 1000, 3),
+                                     "penetration_after_mm": round(rr.penetration_after * 1000, 3),
+                                     "contacts": rr.contacts}
+                q_final, W_final = rr.q, rr.wrist
+            else:
+                record["refined"] = None
+            if render and k == 0:
+                from dexfg_framework.contact.posed_hand import PosedHand
+                from dexfg_framework.contact.render import render_grasp_views
+
+                hand = PosedHand.from_model(self.model, q_final.double(), W_final.double())
+                render_grasp_views(target.obj, hand, render, title=f"{self.model.name} ({self.cfg.planner}) on "
+                                   f"{obj.name} ({'refined' if self.cfg.refine else 'optimised'})")
+            records.append(record)
         t_end = time.perf_counter()
-        record["timing"] = {"contact": round(t_contact - t0, 3), "mapping": round(t_map - t_contact, 3),
-                            "optimization": round(t_opt - t_map, 3), "refinement": round(t_end - t_opt, 3),
-                            "total": round(t_end - t0, 3)}
-        if render:
-            from dexfg_framework.contact.posed_hand import PosedHand
-            from dexfg_framework.contact.render import render_grasp_views
-
-            hand = PosedHand.from_model(self.model, q_final.double(), W_final.double())
-            render_grasp_views(target.obj, hand, render, title=f"{self.model.name} on {obj.name} "
-                               f"({'refined' if self.cfg.refine else 'optimised'})")
-        return record
+        n = max(len(records), 1)
+        timing = {"contact": round(t_contact - t0, 3), "mapping": round(t_map - t_contact, 3),
+                  "optimization": round(t_opt - t_map, 3), "refinement": round(t_refine, 3),
+                  "total": round(t_end - t0, 3), "grasps": len(records),
+                  "per_grasp": round((t_end - t0) / n, 3), "planning_per_grasp": round((t_opt - t_map) / n, 3)}
+        for r in records:
+            r["timing"] = timing
+        return records
 
 
 def synthesize(hand: str, category: str, out: str | Path, instances: list | None = None,
@@ -192,13 +232,14 @@ def synthesize(hand: str, category: str, out: str | Path, instances: list | None
                 "config_hash": config.hash(), "config": config.as_dict(), "seed": config.seed,
                 "instances": names, "demo": str(syn.demo.path.name)}
     ds = GraspDataset.create_or_resume(out, manifest, {"hand": hand, "category": category, **config.as_dict()})
-    todo = [(i, n) for i, n in zip(idx, names) if n not in ds]
+    todo = [(i, n) for i, n in zip(idx, names) if not all(key in ds for key in syn.record_keys(n))]
     for k, (i, name) in enumerate(todo):
         if progress:
             progress(k, len(todo), name)
         png = Path(out) / "renders" / f"{name}.png" if render else None
-        record = syn.synthesize_one(i, render=png)
-        ds.append(record)
+        for record in syn.synthesize_object(i, render=png):
+            if record["key"] not in ds:  # a run killed between an object's records: add the missing ones
+                ds.append(record)
     if progress:
         progress(len(todo), len(todo), "")
     return ds
@@ -215,10 +256,22 @@ def instance_list(category, instances: list[str] | None, objects: int | None) ->
     return None
 
 
+#: The paper's loss terms (its ablation table) -> the loss weights that make them up.
+LOSS_GROUPS = {
+    "L_C": ("object_map", "hand_map", "lambda1", "lambda2"),
+    "L_A": ("anchor",),
+    "L_G": ("lambda3", "lambda4", "lambda5"),
+    "L_IP": ("lambda6", "hand_in_object"),
+    "L_SP": ("lambda7",),
+}
+
+
 def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, seeds: int | None = None,
                 init: str | None = None, refine: bool | None = None, seed: int | None = None,
-                off: tuple[str, ...] = ()) -> SynthConfig:
-    """A SynthConfig with CLI-style overrides (``off``: loss weights set to 0)."""
+                off: tuple[str, ...] = (), planner: str | None = None, grasps: int | None = None) -> SynthConfig:
+    """A SynthConfig with CLI-style overrides (``off``: loss weights, or the paper's terms L_C, L_A,
+    L_G, L_IP, L_SP, set to 0)."""
+    off = tuple(w for name in off for w in LOSS_GROUPS.get(name, (name,)))
     optim = base.optim
     if steps is not None:
         optim = replace(optim, steps=steps)
@@ -227,8 +280,8 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
     if off:
         bad = [n for n in off if n not in LossWeights.__dataclass_fields__]
         if bad:
-            raise DexfgError(f"--off {', '.join(bad)}: not a loss weight (have "
-                             f"{', '.join(LossWeights.__dataclass_fields__)})")
+            raise DexfgError(f"--off {', '.join(bad)}: not a loss term or weight (have "
+                             f"{', '.join(LOSS_GROUPS)}, {', '.join(LossWeights.__dataclass_fields__)})")
         optim = replace(optim, weights=optim.weights.without(*off))
     kw = {"optim": optim}
     if init is not None:
@@ -239,4 +292,10 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
         kw["refine"] = refine
     if seed is not None:
         kw["seed"] = seed
+    if planner is not None:
+        kw["planner"] = planner
+    if grasps is not None:
+        if grasps < 1:
+            raise DexfgError(f"--grasps {grasps}: give at least 1")
+        kw["grasps"] = grasps
     return replace(base, **kw)

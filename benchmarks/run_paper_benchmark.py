@@ -1,0 +1,120 @@
+"""The paper's simulation benchmark (Tables V, VI and the loss ablation), repeatable with one command.
+
+    python benchmarks/run_paper_benchmark.py --out out/paper_benchmark --report docs/evaluation/README.md
+
+Setup, as the paper's: the ten categories, their four held-out test instances each, five grasps per
+instance and method; Allegro for the comparison with the baselines (DexPilot, GraspIt!-style,
+ContactGrasp-style; run as their sources are, without DexFG's MuJoCo refinement) and for the loss
+ablation (DexFG without refinement, one term removed at a time, as the paper's ablation); Schunk
+SVH for DexFG's own row. Every dataset and every evaluation is resumable: run it again after an
+interruption and it goes on. ``--instances`` / ``--rows`` run a smaller version (said in the report).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+#: row name -> (planner, hand, loss terms off, refine)
+ROWS = {
+    "dexfg_allegro": ("dexfg", "allegro", (), True),
+    "dexpilot_allegro": ("dexpilot", "allegro", (), False),
+    "graspit_allegro": ("graspit", "allegro", (), False),
+    "contactgrasp_allegro": ("contactgrasp", "allegro", (), False),
+    "dexfg_svh": ("dexfg", "schunk_svh", (), True),
+    "ablation_none": ("dexfg", "allegro", (), False),
+    "ablation_no_LC": ("dexfg", "allegro", ("L_C",), False),
+    "ablation_no_LA": ("dexfg", "allegro", ("L_A",), False),
+    "ablation_no_LSP": ("dexfg", "allegro", ("L_SP",), False),
+    "ablation_no_LIP": ("dexfg", "allegro", ("L_IP",), False),
+}
+CATEGORIES = ["spray_bottle", "mug", "knife", "pen", "key", "camera", "phone", "flashlight", "hammer", "scissors"]
+
+PAPER = """Paper (Allegro unless said; SR Table V, others Table VI):
+
+| method | SR average | eps | HRD (rad) | precision | recall | pen. depth (cm) | pen. vol. (cm³) | self-pen. depth (cm) | self-pen. vol. (cm³) |
+|---|---|---|---|---|---|---|---|---|---|
+| GraspIt! | - | 0.38 | 1.43 | 0.310 | 0.349 | 1.92 | 1.79 | 0.0 | 0.0 |
+| ContactGrasp | 0.585 | 0.45 | 0.87 | 0.532 | 0.538 | 3.02 | 4.36 | 0.42 | 0.78 |
+| DexPilot | 0.605 | 0.57 | 0.0 | 0.574 | 0.686 | 3.43 | 6.14 | 0.89 | 1.42 |
+| Ours (DexFG-Net) | 0.710 | 0.42 | 0.40 | 0.702 | 0.855 | 0.94 | 1.68 | 0.25 | 0.43 |
+| Ours (Schunk hand) | 0.750 | | | | | | | | |
+
+Paper's loss ablation (variational sampler, no refinement): precision / recall / pen. depth / pen. vol. / self-pen. depth / self-pen. vol.:
+none 0.65 / 0.78 / 1.75 / 3.43 / 0.44 / 0.79; -L_C 0.60 / 0.72 / 2.21 / 4.22 / 0.47 / 0.87; -L_A 0.61 / 0.69 / 2.17 / 3.91 / 0.51 / 0.93;
+-L_SP 0.63 / 0.77 / 1.81 / 3.57 / 1.84 / 4.65; -L_IP 0.57 / 0.70 / 3.90 / 14.6 / 0.52 / 1.10.
+"""
+
+
+def _synth_job(job):
+    row, category, out, instances, grasps = job
+    import torch
+
+    torch.set_num_threads(1)
+    from dexfg_framework.synth.pipeline import config_with, synthesize
+
+    planner, hand, off, refine = ROWS[row]
+    cfg = config_with(planner=planner, grasps=grasps, refine=refine, off=off)
+    t0 = time.perf_counter()
+    from dexfg_framework.registry import get_registry
+
+    cat = get_registry().category(category)
+    test = list(cat.spec.split.test)[:instances]
+    ds = synthesize(hand, category, out, test, cfg)
+    return row, category, len(ds), time.perf_counter() - t0
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default="out/paper_benchmark")
+    ap.add_argument("--report", default=None, help="Markdown report (CSV and plots beside it)")
+    ap.add_argument("--rows", nargs="+", default=list(ROWS), choices=list(ROWS))
+    ap.add_argument("--categories", nargs="+", default=CATEGORIES)
+    ap.add_argument("--instances", type=int, default=4, help="test instances per category (paper: 4)")
+    ap.add_argument("--grasps", type=int, default=5, help="grasps per instance (paper: 5)")
+    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--evaluate-only", action="store_true")
+    args = ap.parse_args(argv)
+    out = Path(args.out)
+    jobs = [(r, c, str(out / r / c), args.instances, args.grasps) for r in args.rows for c in args.categories]
+    t0 = time.perf_counter()
+    if not args.evaluate_only:
+        import multiprocessing as mp
+
+        with mp.get_context("spawn").Pool(args.workers) as pool:
+            for row, cat, n, sec in pool.imap_unordered(_synth_job, jobs):
+                print(f"synth {row:22s} {cat:12s} {n:3d} grasps {sec:7.1f} s  (elapsed {time.perf_counter() - t0:.0f} s)",
+                      flush=True)
+    t_synth = time.perf_counter() - t0
+    from dexfg_framework.evaluate.metrics import EvalConfig
+    from dexfg_framework.evaluate.report import evaluate_datasets, markdown_tables, summarise, write_report
+
+    cfg = EvalConfig()
+    folders = [folder for _, _, folder, _, _ in jobs if (Path(folder) / "manifest.json").is_file()]
+    t1 = time.perf_counter()
+    results = evaluate_datasets(folders, cfg, args.workers)
+    print(f"eval  {len(results)} grasps in {time.perf_counter() - t1:.1f} s", flush=True)
+    summary = summarise(results)
+    summary["eval_config"] = cfg.as_dict()
+    summary["setup"] = {"rows": args.rows, "categories": args.categories, "instances_per_category": args.instances,
+                        "grasps_per_instance": args.grasps, "synthesis_seconds": round(t_synth, 1),
+                        "total_seconds": round(time.perf_counter() - t0, 1)}
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    print(markdown_tables(summary))
+    if args.report:
+        setup = (f"Setup: {len(args.categories)} categories x {args.instances} test instances x {args.grasps} grasps "
+                 f"per method; rows {', '.join(args.rows)}. Command: `python benchmarks/run_paper_benchmark.py "
+                 f"--out {args.out} --report {args.report}`; synthesis {t_synth / 60:.1f} min, total "
+                 f"{(time.perf_counter() - t0) / 60:.1f} min on {os.cpu_count()} CPU cores.\n\n{PAPER}\n")
+        write_report(summary, results, args.report, cfg, "DexFG paper benchmark (simulation)", setup)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

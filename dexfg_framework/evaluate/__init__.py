@@ -1,0 +1,1 @@
+"""Grasp evaluation: wrench-space quality and penetration metrics."""

@@ -1,0 +1,190 @@
+"""Every metric of the paper's evaluation for one grasp, and a dataset evaluated in parallel.
+
+Per grasp (the refined grasp when the record has one, else the optimised one): SR and OD in MuJoCo
+(:mod:`~dexfg_framework.evaluate.protocol`), eps-quality (:mod:`~dexfg_framework.evaluate.quality`),
+hand rotation distance 2 arccos |<p, q>| to the demonstration's palm orientation, penetration and
+self-penetration depth and volume (:mod:`~dexfg_framework.evaluate.penetration`), and functionality
+precision / recall: the object samples the grasp touches (hand within ``contact_distance``) against
+those the demonstration touches, diffused to this instance (contact of fingers the hand does not
+have left out).
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+import torch
+
+from dexfg_framework.evaluate.protocol import SimProtocol
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    protocol: SimProtocol = field(default_factory=SimProtocol)
+    mu: float = 0.5  # friction of the eps-quality cones
+    cone_edges: int = 8
+    eps_contact_distance: float = 0.002  # m: object samples this close to the hand are contacts
+    eps_cluster: float = 0.01  # m: contacts merged on this grid
+    eps_points: int = 8192  # object surface samples for eps-quality
+    contact_distance: float = 0.005  # m: functionality contact (the demonstration's, ContactParams)
+    voxel: float = 0.0025  # m: the paper's 0.25 cm voxels
+    simulate: bool = True
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+    def hash(self) -> str:
+        return hashlib.sha256(json.dumps(self.as_dict(), sort_keys=True).encode()).hexdigest()[:16]
+
+
+def pose_from_record(pose: dict) -> torch.Tensor:
+    """(1, 4, 4) float64 palm pose from a record's ``{"position", "quaternion_wxyz"}``."""
+    from dexfg_framework.geometry.transforms import pose_to_matrix
+
+    return pose_to_matrix(torch.tensor([pose["position"]], dtype=torch.float64),
+                          torch.tensor([pose["quaternion_wxyz"]], dtype=torch.float64))
+
+
+def hand_rotation_distance(q1, q2) -> float:
+    """2 arccos |<q1, q2>| of two wxyz quaternions, radians (0 .. pi)."""
+    a = np.asarray(q1, np.float64) / np.linalg.norm(q1)
+    b = np.asarray(q2, np.float64) / np.linalg.norm(q2)
+    return 2.0 * math.acos(min(1.0, abs(float(a @ b))))
+
+
+def functionality(touched: np.ndarray, demo: np.ndarray) -> tuple[float, float]:
+    """Precision and recall of the (N,) bool samples a grasp touches against the demonstration's.
+
+    Precision is 0 when the grasp touches nothing; recall is 1 when the demonstration touches nothing.
+    """
+    touched, demo = np.asarray(touched, bool), np.asarray(demo, bool)
+    both = float((touched & demo).sum())
+    precision = both / touched.sum() if touched.any() else 0.0
+    recall = both / demo.sum() if demo.any() else 1.0
+    return float(precision), float(recall)
+
+
+@torch.no_grad()
+def grasp_quality(model, q: torch.Tensor, wrist: torch.Tensor, obj, cfg: EvalConfig = EvalConfig()) -> dict:
+    """eps-quality of grasp (1, Ja) ``q`` at (1, 4, 4) ``wrist`` on ``obj`` and its number of contacts."""
+    from dexfg_framework.evaluate.quality import grasp_epsilon
+
+    P, N = obj.sample_surface(cfg.eps_points, seed=7)
+    T = model.forward_kinematics(q.double(), wrist.double())
+    d = model.signed_distance(T, torch.as_tensor(P, dtype=torch.float64)[None])[0].numpy()
+    eps, n = grasp_epsilon(P, N, d, np.asarray(obj.mesh.center_mass), cfg.eps_contact_distance, cfg.eps_cluster,
+                           cfg.mu, cfg.cone_edges)
+    return {"eps_quality": float(eps), "eps_contacts": int(n)}
+
+
+def final_grasp(model, record: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, str]:
+    """A record's final grasp: (1, Ja) joints, (1, 4, 4) palm pose, (1, Ja) the servo command that
+    holds it (a refined grasp's optimised joints), and which grasp it is."""
+    which = "refined" if record.get("refined") else "optimized"
+    g = record[which]
+    q = model.actuated_from_dict(g["q"], torch.float64)
+    command = model.actuated_from_dict(record["optimized"]["q"], torch.float64)
+    return q, pose_from_record(g["wrist"]), command, which
+
+
+class GraspEvaluator:
+    """Evaluates the records of one (hand, category): loads the hand, the demo and diffusion once."""
+
+    def __init__(self, hand: str, category: str, cfg: EvalConfig = EvalConfig(), registry=None):
+        from dexfg_framework.synth.pipeline import Synthesizer
+
+        self.cfg = cfg
+        self.syn = Synthesizer(hand, category, registry=registry)
+        self.model = self.syn.model
+        self._targets: dict[str, object] = {}
+
+    def target(self, instance: str):
+        if instance not in self._targets:
+            from dexfg_framework.synth.target import make_target
+
+            obj = self.syn.category.instance(instance)
+            self._targets[instance] = make_target(self.syn.contact_for(obj), obj, self.syn.finger_map, self.syn.scale)
+        return self._targets[instance]
+
+    @torch.no_grad()
+    def evaluate(self, record: dict) -> dict:
+        """Every metric of one grasp record (see the module docstring)."""
+        from dexfg_framework.contact.extract import contact_value
+        from dexfg_framework.evaluate.penetration import hand_object_penetration, self_penetration
+        from dexfg_framework.evaluate.protocol import object_displacement, simulate_success
+
+        t0 = time.perf_counter()
+        cfg, model = self.cfg, self.model
+        target = self.target(record["instance"])
+        obj = target.obj
+        q, W, q_cmd, which = final_grasp(model, record)
+        out = {"key": record["key"], "hand": record["hand"], "category": record["category"],
+               "instance": record["instance"], "planner": record.get("planner", "dexfg"), "grasp": which}
+        out.update(grasp_quality(model, q, W, obj, cfg))
+        demo_q = record.get("demo_wrist", {}).get("quaternion_wxyz")
+        from dexfg_framework.geometry.transforms import matrix_to_quaternion
+
+        qw = matrix_to_quaternion(W[0, :3, :3]).numpy()
+        out["hand_rotation_distance"] = hand_rotation_distance(qw, demo_q) if demo_q else None
+        pen = hand_object_penetration(model, q, W, obj, cfg.voxel)
+        out["penetration_depth_cm"], out["penetration_volume_cm3"] = pen["depth_cm"], pen["volume_cm3"]
+        sp = self_penetration(model, q, W, cfg.voxel)
+        out["self_penetration_depth_cm"], out["self_penetration_volume_cm3"] = sp["depth_cm"], sp["volume_cm3"]
+        T = model.forward_kinematics(q, W)
+        d = model.signed_distance(T, target.object_points.double()[None])[0].numpy()
+        demo_touch = target.object_contact.numpy() >= float(contact_value(np.array(cfg.contact_distance))) - 1e-6
+        out["precision"], out["recall"] = functionality(d <= cfg.contact_distance, demo_touch)
+        if cfg.simulate:
+            sr = simulate_success(model, obj, q, W, cfg.protocol, q_cmd)
+            out["success"] = bool(sr["success"])
+            out["failed_phase"] = sr["failed_phase"]
+            out["max_drift_cm"] = round(sr["max_drift_cm"], 3)
+            out["object_displacement_cm"] = object_displacement(model, obj, q, W, cfg.protocol, q_cmd)
+        out["time_planning_s"] = (record.get("timing") or {}).get("planning_per_grasp")
+        out["time_grasp_s"] = (record.get("timing") or {}).get("per_grasp")
+        out["eval_seconds"] = round(time.perf_counter() - t0, 3)
+        return {k: (round(v, 6) if isinstance(v, float) else v) for k, v in out.items()}
+
+
+_WORKER: dict = {}
+
+
+def _evaluate_in_worker(args):
+    hand, category, cfg, record, threads = args
+    torch.set_num_threads(threads)
+    key = (hand, category)
+    if key not in _WORKER:
+        if len(_WORKER) >= 4:  # keep memory bounded; records come sorted by hand and category
+            _WORKER.pop(next(iter(_WORKER)))
+        _WORKER[key] = GraspEvaluator(hand, category, cfg)
+    tag = {k: v for k, v in record.items() if k.startswith("_")}  # the caller's bookkeeping, passed back
+    return {**_WORKER[key].evaluate(record), **tag}
+
+
+def evaluate_records(records: list[dict], cfg: EvalConfig = EvalConfig(), workers: int | None = None,
+                     done=None):
+    """Evaluate grasp records (any hands and categories) in ``workers`` processes; yields results
+    in completion order. ``done(result)`` is called for each as it arrives."""
+    workers = workers or max(1, min(os.cpu_count() or 1, len(records)))
+    jobs = sorted(records, key=lambda r: (r["hand"], r["category"], r["key"]))
+    args = [(r["hand"], r["category"], cfg, r, 1) for r in jobs]
+    if workers == 1:
+        for a in args:
+            res = _evaluate_in_worker(a)
+            if done:
+                done(res)
+            yield res
+        return
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")  # torch and MuJoCo are not fork-safe
+    with ctx.Pool(workers) as pool:
+        for res in pool.imap_unordered(_evaluate_in_worker, args, chunksize=1):
+            if done:
+                done(res)
+            yield res

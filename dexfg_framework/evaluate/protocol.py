@@ -1,0 +1,216 @@
+"""The paper's simulation protocol in MuJoCo: success rate (SR) and object displacement (OD).
+
+SR, the paper's stricter criterion: the object stands free on a table under gravity, the grasp is
+reset around it, every flexion joint is driven a further +10 degrees towards the palm, the hand
+lifts the object 10 cm and then shakes it, along and about each axis in turn. The grasp succeeds
+only if the object stays held throughout: after the squeeze its position in the palm frame never
+drifts more than ``max_drift`` and its orientation more than ``max_tilt``, and it ends up lifted.
+The table supports only the object (no arm, no motion planning, as the paper's free-floating hand).
+
+OD (Jiang et al. 2021): the hand fixed at the grasp, the object free under gravity (no table), the
+displacement of the object's centre of mass after ``od_seconds``.
+
+Every number is a field of :class:`SimProtocol` and recorded in each report.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import torch
+
+
+@dataclass(frozen=True)
+class SimProtocol:
+    friction: float = 0.7  # sliding friction, hand and object
+    object_mass: float = 0.1  # kg
+    timestep: float = 0.002  # s
+    settle_s: float = 0.1  # grasp reset, servos at the grasp
+    squeeze_deg: float = 10.0  # extra flexion towards the palm
+    squeeze_prismatic: float = 0.005  # m, the same for prismatic (gripper) joints
+    squeeze_s: float = 0.3
+    lift_height: float = 0.10  # m
+    lift_s: float = 0.5
+    hold_s: float = 0.25
+    shake_amplitude: float = 0.02  # m, along each axis
+    shake_angle_deg: float = 15.0  # about each axis
+    shake_hz: float = 2.0
+    shake_cycles: int = 1
+    max_drift: float = 0.025  # m, object in the palm frame, from the end of the squeeze
+    max_tilt_deg: float = 30.0
+    min_lift: float = 0.05  # m above its start at the end
+    od_seconds: float = 1.0
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def squeeze_targets(model, q: np.ndarray, cfg: SimProtocol) -> np.ndarray:
+    """(Ja,) joints each flexion joint driven further towards the palm (towards ``closed``), clamped."""
+    q_open = model.named_pose("open", torch.float64)[0].numpy()
+    q_closed = model.named_pose("closed", torch.float64)[0].numpy()
+    out = q.copy()
+    for k, name in enumerate(model.actuated_joint_names):
+        entry = model.spec.joint_map.get(name)
+        if entry is not None and not entry.canonical.endswith("_flex"):
+            continue
+        direction = np.sign(q_closed[k] - q_open[k])
+        if direction == 0:
+            continue
+        prismatic = model.description.urdf.joints[name].type == "prismatic"
+        step = cfg.squeeze_prismatic if prismatic else math.radians(cfg.squeeze_deg)
+        out[k] = q[k] + direction * step
+    return np.clip(out, model.lower, model.upper)
+
+
+def _object_pose(d, idx) -> tuple[np.ndarray, np.ndarray]:
+    return d.xpos[idx.object_body].copy(), d.xmat[idx.object_body].reshape(3, 3).copy()
+
+
+def _palm(d, idx, model) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, :3] = d.xmat[idx.root_body].reshape(3, 3)
+    T[:3, 3] = d.xpos[idx.root_body]
+    return T @ model.T_root_palm
+
+
+def _rot(axis: int, angle: float) -> np.ndarray:
+    c, s = math.cos(angle), math.sin(angle)
+    i, j = [(1, 2), (2, 0), (0, 1)][axis]
+    R = np.eye(3)
+    R[i, i], R[i, j], R[j, i], R[j, j] = c, -s, s, c
+    return R
+
+
+def simulate_success(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: SimProtocol = SimProtocol(),
+                     q_command: torch.Tensor | None = None) -> dict:
+    """Run the SR protocol on grasp (1, Ja) ``q`` at palm pose (1, 4, 4) ``wrist`` (object frame).
+
+    ``q_command``: the servo targets that hold the grasp (a refined grasp's optimised joints, which the
+    fingers were driven towards and stopped short of on the object); default ``q``. The squeeze adds
+    +10 degrees to it.
+
+    Returns ``success`` (bool), ``failed_phase`` (None, "squeeze", "lift", "shake_tx", ...),
+    ``max_drift_cm``, ``max_tilt_deg`` and ``lifted_cm``.
+    """
+    import mujoco
+
+    from dexfg_framework.sim.refine import _place_hand, _set_palm
+
+    table_z = float(obj.mesh.bounds[0, 2]) - 1e-4
+    m, idx = build(model, obj, cfg, table_z)
+    d = mujoco.MjData(m)
+    qa = q.detach().double()[0].numpy()
+    qc = qa if q_command is None else q_command.detach().double()[0].numpy()
+    W = wrist.detach().double()[0].numpy()
+    _place_hand(m, d, idx, model, qa, W)
+    _set_palm(m, d, idx, model, W)
+    d.ctrl[:] = qc
+    mujoco.mj_forward(m, d)
+    dt = cfg.timestep
+    out = {"success": False, "failed_phase": None, "max_drift_cm": 0.0, "max_tilt_deg": 0.0, "lifted_cm": 0.0}
+    z0 = _object_pose(d, idx)[0][2]
+
+    def steps(seconds):
+        return max(int(round(seconds / dt)), 1)
+
+    for _ in range(steps(cfg.settle_s)):
+        mujoco.mj_step(m, d)
+    q_sq = squeeze_targets(model, qc, cfg)
+    n = steps(cfg.squeeze_s)
+    for k in range(n):
+        d.ctrl[:] = qc + (q_sq - qc) * min(1.0, 2.0 * (k + 1) / n)  # ramp in the first half, then hold
+        mujoco.mj_step(m, d)
+    # reference: the object in the palm frame after the squeeze
+    P = _palm(d, idx, model)
+    p_obj, R_obj = _object_pose(d, idx)
+    ref_p = P[:3, :3].T @ (p_obj - P[:3, 3])
+    ref_R = P[:3, :3].T @ R_obj
+
+    def held() -> bool:
+        P = _palm(d, idx, model)
+        p, R = _object_pose(d, idx)
+        drift = float(np.linalg.norm(P[:3, :3].T @ (p - P[:3, 3]) - ref_p))
+        Rr = ref_R.T @ (P[:3, :3].T @ R)
+        tilt = math.degrees(math.acos(float(np.clip((np.trace(Rr) - 1) / 2, -1, 1))))
+        out["max_drift_cm"] = max(out["max_drift_cm"], 100 * drift)
+        out["max_tilt_deg"] = max(out["max_tilt_deg"], tilt)
+        return drift <= cfg.max_drift and tilt <= cfg.max_tilt_deg
+
+    def move(phase, seconds, pose_at):
+        n = steps(seconds)
+        for k in range(n):
+            _set_palm(m, d, idx, model, pose_at((k + 1) / n))
+            mujoco.mj_step(m, d)
+            if k % 10 == 9 and not held():
+                out["failed_phase"] = phase
+                return False
+        return True
+
+    W_lift = W.copy()
+    W_lift[2, 3] += cfg.lift_height
+
+    def lift(a):
+        Wk = W.copy()
+        Wk[2, 3] += cfg.lift_height * (0.5 - 0.5 * math.cos(math.pi * a))
+        return Wk
+
+    if not held():
+        out["failed_phase"] = "squeeze"
+        return out
+    if not move("lift", cfg.lift_s, lift) or not move("hold", cfg.hold_s, lambda a: W_lift):
+        return out
+    period = cfg.shake_cycles / cfg.shake_hz
+    for axis, name in enumerate("xyz"):
+        def shake_t(a, axis=axis):
+            Wk = W_lift.copy()
+            Wk[axis, 3] += cfg.shake_amplitude * math.sin(2 * math.pi * cfg.shake_cycles * a)
+            return Wk
+        if not move(f"shake_t{name}", period, shake_t):
+            return out
+    centre = W_lift[:3, 3].copy()
+    for axis, name in enumerate("xyz"):
+        def shake_r(a, axis=axis):
+            R = _rot(axis, math.radians(cfg.shake_angle_deg) * math.sin(2 * math.pi * cfg.shake_cycles * a))
+            Wk = W_lift.copy()
+            Wk[:3, :3] = R @ W_lift[:3, :3]
+            Wk[:3, 3] = centre  # about the palm origin
+            return Wk
+        if not move(f"shake_r{name}", period, shake_r):
+            return out
+    out["lifted_cm"] = 100 * float(_object_pose(d, idx)[0][2] - z0)
+    if out["lifted_cm"] < 100 * cfg.min_lift:
+        out["failed_phase"] = "lift"
+        return out
+    out["success"] = True
+    return out
+
+
+def object_displacement(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: SimProtocol = SimProtocol(),
+                        q_command: torch.Tensor | None = None) -> float:
+    """Displacement (cm) of the object's centre of mass after ``od_seconds`` under gravity, the hand
+    fixed at the grasp (servos holding ``q_command``, default ``q``)."""
+    import mujoco
+
+    from dexfg_framework.sim.refine import _place_hand, _set_palm
+
+    m, idx = build(model, obj, cfg, None)
+    d = mujoco.MjData(m)
+    qa = q.detach().double()[0].numpy()
+    W = wrist.detach().double()[0].numpy()
+    _place_hand(m, d, idx, model, qa, W)
+    _set_palm(m, d, idx, model, W)
+    d.ctrl[:] = qa if q_command is None else q_command.detach().double()[0].numpy()
+    mujoco.mj_forward(m, d)
+    c0 = d.xipos[idx.object_body].copy()
+    for _ in range(max(int(round(cfg.od_seconds / cfg.timestep)), 1)):
+        mujoco.mj_step(m, d)
+    return 100.0 * float(np.linalg.norm(d.xipos[idx.object_body] - c0))
+
+
+def build(model, obj, cfg: SimProtocol, table_z: float | None):
+    from dexfg_framework.sim.scene import build_scene
+
+    return build_scene(model, obj, object_free=True, gravity=True, timestep=cfg.timestep, friction=cfg.friction,
+                       object_mass=cfg.object_mass, table_z=table_z)

@@ -1,0 +1,153 @@
+"""Wrench-space grasp quality: friction-cone contact wrenches and the Ferrari-Canny metric.
+
+Units: metres inside; torques are divided by a torque length so force and torque rows
+are both dimensionless (unit-norm edge forces).
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import ConvexHull, QhullError
+
+from dexfg_framework.errors import DexfgError
+
+
+def _np(x) -> np.ndarray:
+    """A float64 numpy array from an array-like or a torch tensor."""
+    if hasattr(x, "detach"):
+        x = x.detach().cpu().numpy()
+    return np.asarray(x, dtype=np.float64)
+
+
+def _tangents(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(K, 3) unit normals -> two (K, 3) unit tangents, (t1, t2, n) right-handed."""
+    helper = np.eye(3)[np.argmin(np.abs(n), axis=1)]  # the axis least aligned with n
+    t1 = np.cross(n, helper)
+    t1 /= np.linalg.norm(t1, axis=1, keepdims=True)
+    return t1, np.cross(n, t1)
+
+
+def contact_wrenches(points, normals, centre, mu: float = 0.5, n_edges: int = 8,
+                     torque_length: float | None = None) -> np.ndarray:
+    """Primitive wrenches of point contacts with linearised Coulomb friction cones.
+
+    Each cone is replaced by ``n_edges`` unit edge forces
+    ``f = (n + mu (cos a t1 + sin a t2)) / |...|``, ``a = 2 pi k / n_edges``; the wrench of an
+    edge is ``[f, (p - centre) x f / torque_length]``.
+
+    Args:
+        points: (K, 3) contact positions, metres.
+        normals: (K, 3) inward normals (the direction the finger pushes the object); normalised here.
+        centre: (3,) torque reference (e.g. the object's centre of mass).
+        mu: friction coefficient (0: frictionless, all edges equal the normal).
+        n_edges: edges per friction cone.
+        torque_length: metres; default the largest ``|p - centre|`` over the contacts.
+
+    Returns:
+        (K * n_edges, 6) wrenches, contact-major (the edges of contact k are rows
+        ``k * n_edges ... (k + 1) * n_edges - 1``).
+    """
+    p = _np(points).reshape(-1, 3)
+    n = _np(normals).reshape(-1, 3)
+    c = _np(centre).reshape(3)
+    if len(p) != len(n):
+        raise DexfgError(f"contact_wrenches: {len(p)} points but {len(n)} normals")
+    if n_edges < 1 or mu < 0:
+        raise DexfgError(f"contact_wrenches: need n_edges >= 1 and mu >= 0, got n_edges={n_edges}, mu={mu}")
+    if len(p) == 0:
+        return np.zeros((0, 6))
+    norm = np.linalg.norm(n, axis=1, keepdims=True)
+    if not (norm > 0).all():
+        raise DexfgError("contact_wrenches: a contact normal has zero length")
+    n = n / norm
+    r = p - c
+    if torque_length is None:
+        torque_length = float(np.linalg.norm(r, axis=1).max())
+    if not torque_length > 0:
+        raise DexfgError(f"contact_wrenches: torque_length must be > 0, got {torque_length} "
+                         "(every contact at the centre?)")
+    t1, t2 = _tangents(n)
+    a = 2 * np.pi * np.arange(n_edges) / n_edges
+    f = n[:, None] + mu * (np.cos(a)[None, :, None] * t1[:, None] + np.sin(a)[None, :, None] * t2[:, None])
+    f /= np.linalg.norm(f, axis=-1, keepdims=True)  # (K, E, 3)
+    tau = np.cross(r[:, None], f) / torque_length
+    return np.concatenate([f, tau], -1).reshape(-1, 6)
+
+
+def epsilon_quality(wrenches) -> float:
+    """Ferrari-Canny (L1) quality: radius of the largest origin-centred ball in the wrenches' hull.
+
+    Args:
+        wrenches: (M, d) points (d = 6 for wrenches; any d >= 2 works).
+
+    Returns:
+        The in-radius about the origin, ``min over facets of -offset`` (qhull's unit-normal facet
+        equations ``normal . x + offset <= 0`` inside); 0.0 when the origin is not strictly
+        inside, when there are fewer than d + 1 points, or when the hull is flat (no joggling).
+    """
+    w = _np(wrenches)
+    if w.ndim != 2 or w.shape[1] < 2:
+        raise DexfgError(f"epsilon_quality: wrenches must be (M, d) with d >= 2, got shape {w.shape}")
+    if not np.isfinite(w).all():
+        raise DexfgError("epsilon_quality: wrenches contain NaN or infinity")
+    w = np.unique(w, axis=0)  # repeated edges (mu = 0) add nothing
+    if len(w) < w.shape[1] + 1:
+        return 0.0
+    try:
+        hull = ConvexHull(w)
+    except QhullError:  # flat or otherwise degenerate: no volume, no ball
+        return 0.0
+    eps = float(-hull.equations[:, -1].max())
+    tol = 1e-12 * float(np.abs(w).max())
+    return eps if eps > tol else 0.0
+
+
+def grasp_epsilon(object_points, object_normals, hand_distance, centre, contact_distance: float = 0.002,
+                  cluster: float = 0.01, mu: float = 0.5, n_edges: int = 8,
+                  torque_length: float | None = None) -> tuple[float, int]:
+    """Epsilon quality of a grasp from object surface samples near the hand.
+
+    Contacts are the samples within ``contact_distance`` of the hand, merged on a voxel grid of
+    edge ``cluster`` (anchored at the origin): one contact per occupied cell, at the mean position
+    with the re-normalised mean normal. The cone normal is the inward normal (-outward).
+
+    Args:
+        object_points: (N, 3) object surface samples, metres.
+        object_normals: (N, 3) their outward unit normals.
+        hand_distance: (N,) the hand's signed distance at the samples (negative inside the hand).
+        centre: (3,) torque reference.
+        contact_distance: samples with ``hand_distance <= contact_distance`` are in contact, metres.
+        cluster: voxel edge of the contact merging, metres.
+        mu, n_edges: friction cone (see :func:`contact_wrenches`).
+        torque_length: metres; default half the diagonal of ``object_points``' bounding box.
+
+    Returns:
+        (eps, number of contacts after merging); (0.0, 0) when nothing touches.
+    """
+    p = _np(object_points).reshape(-1, 3)
+    n = _np(object_normals).reshape(-1, 3)
+    d = _np(hand_distance).reshape(-1)
+    if not (len(p) == len(n) == len(d)):
+        raise DexfgError(f"grasp_epsilon: {len(p)} points, {len(n)} normals and {len(d)} distances must match")
+    if not cluster > 0:
+        raise DexfgError(f"grasp_epsilon: cluster must be > 0, got {cluster}")
+    if torque_length is None and len(p):
+        torque_length = 0.5 * float(np.linalg.norm(p.max(0) - p.min(0)))
+    touch = d <= contact_distance
+    if not touch.any():
+        return 0.0, 0
+    pt, nt = p[touch], n[touch]
+    _, inv = np.unique(np.floor(pt / cluster).astype(np.int64), axis=0, return_inverse=True)
+    inv = inv.reshape(-1)
+    k = int(inv.max()) + 1
+    count = np.bincount(inv, minlength=k)[:, None].astype(np.float64)
+    cp, cn = np.zeros((k, 3)), np.zeros((k, 3))
+    np.add.at(cp, inv, pt)
+    np.add.at(cn, inv, nt)
+    cp /= count
+    length = np.linalg.norm(cn, axis=1)
+    keep = length > 1e-9  # opposite normals in one cell cancel: no usable direction
+    cp, cn = cp[keep], cn[keep] / length[keep, None]
+    if len(cp) == 0:
+        return 0.0, 0
+    w = contact_wrenches(cp, -cn, centre, mu=mu, n_edges=n_edges, torque_length=torque_length)
+    return epsilon_quality(w), len(cp)

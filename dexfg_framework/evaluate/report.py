@@ -1,0 +1,244 @@
+"""Evaluation of grasp datasets: per-grasp results cached beside each dataset, aggregated into
+per-method, per-category tables (Markdown, CSV, JSON) and plots.
+
+A *method* is what made a dataset: its planner and hand, with the loss terms switched off and
+whether it was refined (``dexfg/allegro -L_A (no refine)``). Results are kept in
+``DIR/evaluation.jsonl`` keyed by record and evaluation config, so an interrupted evaluation
+resumes and a changed config re-evaluates.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+
+from dexfg_framework.evaluate.metrics import EvalConfig, evaluate_records
+
+EVAL_FILE = "evaluation.jsonl"
+#: JSON fields of the summary and the metrics they average.
+SUMMARY_METRICS = ["success_rate", "eps_quality", "object_displacement", "hand_rotation_distance",
+                   "penetration_depth_cm", "penetration_volume_cm3", "self_penetration_depth_cm",
+                   "self_penetration_volume_cm3", "precision", "recall"]
+_FIELD = {"success_rate": "success", "object_displacement": "object_displacement_cm"}
+
+
+def method_label(manifest: dict) -> str:
+    """A short name for what made a dataset, from its manifest's config."""
+    from dexfg_framework.synth.losses import LossWeights
+    from dexfg_framework.synth.pipeline import LOSS_GROUPS
+
+    cfg = manifest.get("config") or {}
+    label = f"{cfg.get('planner', 'dexfg')}/{manifest.get('hand')}"
+    weights = (cfg.get("optim") or {}).get("weights") or {}
+    zero = {k for k, v in weights.items() if v == 0 and getattr(LossWeights(), k, 0) != 0}
+    off = [g for g, ws in LOSS_GROUPS.items() if all(w in zero for w in ws)]
+    off += sorted(zero - {w for g in off for w in LOSS_GROUPS[g]})
+    if off and cfg.get("planner", "dexfg") == "dexfg":
+        label += " -" + ",".join(off)
+    if cfg.get("init", "mapping") != "mapping":
+        label += f" init={cfg['init']}"
+    if not cfg.get("refine", True):
+        label += " (no refine)"
+    return label
+
+
+def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | None = None,
+                      progress=None) -> list[dict]:
+    """Every record of the datasets evaluated in one pool of workers (cached results reused);
+    returns the results, each with its dataset's ``method``."""
+    from dexfg_framework.synth.dataset import GraspDataset
+
+    h = cfg.hash()
+    sets = []
+    for folder in map(Path, folders):
+        ds = GraspDataset.open(folder)
+        path = folder / EVAL_FILE
+        cached: dict[str, dict] = {}
+        if path.is_file():
+            for line in path.read_text().splitlines():
+                try:
+                    r = json.loads(line)
+                except json.JSONDecodeError:  # a line cut by a kill: dropped, re-evaluated
+                    continue
+                if r.get("eval_config_hash") == h:
+                    cached[r["key"]] = r
+        # rewrite the cache without stale or cut lines; results are appended as they arrive (fsync'd)
+        tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
+        tmp.write_text("".join(json.dumps(r, sort_keys=True) + "\n" for r in cached.values()))
+        os.replace(tmp, path)
+        sets.append((folder, method_label(ds.manifest), list(ds.records()), cached))
+    todo = []
+    for k, (_, _, records, cached) in enumerate(sets):
+        for r in records:
+            if r["key"] not in cached:
+                tagged = dict(r, _dataset=k)
+                todo.append(tagged)
+    files = [(folder / EVAL_FILE).open("a") for folder, *_ in sets]
+    try:
+        def done(res):
+            k = res.pop("_dataset")
+            res["eval_config_hash"] = h
+            f = files[k]
+            f.write(json.dumps(res, sort_keys=True) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+            sets[k][3][res["key"]] = res
+            if progress:
+                progress(res)
+
+        for _ in evaluate_records(todo, cfg, workers, done):
+            pass
+    finally:
+        for f in files:
+            f.close()
+    out = []
+    for _, label, records, cached in sets:
+        for r in records:
+            res = dict(cached[r["key"]])
+            res["method"] = label
+            out.append(res)
+    return out
+
+
+def evaluate_dataset(folder, cfg: EvalConfig = EvalConfig(), workers: int | None = None, progress=None) -> list[dict]:
+    """:func:`evaluate_datasets` of one folder."""
+    return evaluate_datasets([folder], cfg, workers, progress)
+
+
+def _mean(values) -> float | None:
+    v = [float(x) for x in values if x is not None]
+    return round(float(np.mean(v)), 6) if v else None
+
+
+def summarise(results: list[dict]) -> dict:
+    """The summary JSON of a list of per-grasp results: overall, per method and per category."""
+    def block(rs):
+        out = {"n_grasps": len(rs)}
+        for name in SUMMARY_METRICS:
+            field = _FIELD.get(name, name)
+            vals = [r.get(field) for r in rs]
+            out[name] = _mean([float(v) for v in vals if v is not None])
+        od = [r.get("object_displacement_cm") for r in rs if r.get("object_displacement_cm") is not None]
+        out["object_displacement_median"] = round(float(np.median(od)), 6) if od else None
+        t = [r.get("time_planning_s") for r in rs if r.get("time_planning_s") is not None]
+        out["seconds_per_grasp"] = _mean(t)
+        out["eval_seconds_per_grasp"] = _mean([r.get("eval_seconds") for r in rs])
+        return out
+
+    methods = sorted({r.get("method", "?") for r in results})
+    categories = sorted({r["category"] for r in results})
+    summary = block(results)
+    summary["methods"] = {}
+    for m in methods:
+        rm = [r for r in results if r.get("method", "?") == m]
+        entry = block(rm)
+        entry["categories"] = {c: block([r for r in rm if r["category"] == c]) for c in categories
+                               if any(r["category"] == c for r in rm)}
+        summary["methods"][m] = entry
+    summary["categories"] = {c: block([r for r in results if r["category"] == c]) for c in categories}
+    return summary
+
+
+def _fmt(v, digits=3) -> str:
+    return "-" if v is None else f"{v:.{digits}f}"
+
+
+def markdown_tables(summary: dict) -> str:
+    """Table V (SR by category, time per grasp) and Table VI (quality, functionality, penetration)."""
+    methods = summary["methods"]
+    cats = sorted(summary["categories"])
+    lines = ["### Success rate by category (the paper's Table V)", "",
+             "| method | time/grasp (s) | " + " | ".join(cats) + " | average |",
+             "|---|---|" + "---|" * len(cats) + "---|"]
+    for m, e in methods.items():
+        row = [_fmt(e["categories"].get(c, {}).get("success_rate"), 2) for c in cats]
+        lines.append(f"| {m} | {_fmt(e['seconds_per_grasp'], 2)} | " + " | ".join(row)
+                     + f" | {_fmt(e['success_rate'], 3)} |")
+    lines += ["", "### Quality, functionality and penetration (the paper's Table VI)", "",
+              "| method | grasps | eps-quality | HRD (rad) | precision | recall | pen. depth (cm) | pen. volume (cm³) "
+              "| self-pen. depth (cm) | self-pen. volume (cm³) | OD median (cm) |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for m, e in methods.items():
+        lines.append(f"| {m} | {e['n_grasps']} | {_fmt(e['eps_quality'])} | {_fmt(e['hand_rotation_distance'], 2)} | "
+                     f"{_fmt(e['precision'])} | {_fmt(e['recall'])} | {_fmt(e['penetration_depth_cm'], 2)} | "
+                     f"{_fmt(e['penetration_volume_cm3'], 2)} | {_fmt(e['self_penetration_depth_cm'], 2)} | "
+                     f"{_fmt(e['self_penetration_volume_cm3'], 2)} | {_fmt(e['object_displacement_median'], 2)} |")
+    return "\n".join(lines) + "\n"
+
+
+def csv_table(summary: dict) -> str:
+    """One row per (method, category) and per method overall."""
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    cols = ["n_grasps", *SUMMARY_METRICS, "object_displacement_median", "seconds_per_grasp"]
+    w.writerow(["method", "category", *cols])
+    for m, e in summary["methods"].items():
+        for c, b in e["categories"].items():
+            w.writerow([m, c, *[b.get(k) for k in cols]])
+        w.writerow([m, "all", *[e.get(k) for k in cols]])
+    return buf.getvalue()
+
+
+def plots(summary: dict, results: list[dict], out_dir: Path) -> list[Path]:
+    """Per-category SR bars and penetration-depth histograms (PNG); returns the files."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    methods = list(summary["methods"])
+    cats = sorted(summary["categories"])
+    files = []
+    fig, ax = plt.subplots(figsize=(10, 3.6), dpi=90)
+    width = 0.8 / max(len(methods), 1)
+    for k, m in enumerate(methods):
+        sr = [summary["methods"][m]["categories"].get(c, {}).get("success_rate") or 0.0 for c in cats]
+        ax.bar(np.arange(len(cats)) + k * width - 0.4 + width / 2, sr, width, label=m)
+    ax.set_xticks(np.arange(len(cats)), cats, rotation=30, ha="right", fontsize=8)
+    ax.set_ylabel("success rate")
+    ax.set_ylim(0, 1)
+    ax.legend(fontsize=7, ncol=3)
+    ax.set_title("Simulation success by category")
+    fig.tight_layout()
+    files.append(out_dir / "success_by_category.png")
+    fig.savefig(files[-1])
+    plt.close(fig)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.2), dpi=90)
+    for m in methods:
+        rm = [r for r in results if r.get("method") == m]
+        for ax, field, name in ((axes[0], "penetration_depth_cm", "hand-object penetration depth (cm)"),
+                                (axes[1], "self_penetration_depth_cm", "self-penetration depth (cm)")):
+            v = [r[field] for r in rm if r.get(field) is not None]
+            ax.hist(v, bins=np.linspace(0, 3, 31), histtype="step", label=m)
+            ax.set_xlabel(name)
+    axes[0].set_ylabel("grasps")
+    axes[1].legend(fontsize=7)
+    fig.tight_layout()
+    files.append(out_dir / "penetration_histograms.png")
+    fig.savefig(files[-1])
+    plt.close(fig)
+    return files
+
+
+def write_report(summary: dict, results: list[dict], path: str | Path, cfg: EvalConfig, title: str = "",
+                 extra: str = "") -> list[Path]:
+    """Markdown report (tables, config, plots), a CSV beside it and the plots; written atomically."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    pngs = plots(summary, results, path.parent)
+    text = [f"# {title or 'DexFG grasp evaluation'}", "", extra, markdown_tables(summary), "",
+            *[f"![{p.stem}]({p.name})" for p in pngs], "", "## Evaluation config", "", "```json",
+            json.dumps(cfg.as_dict(), indent=2), "```", ""]
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text("\n".join(text))
+    os.replace(tmp, path)
+    csv_path = path.with_suffix(".csv")
+    tmp = csv_path.with_name(csv_path.name + ".tmp")
+    tmp.write_text(csv_table(summary))
+    os.replace(tmp, csv_path)
+    return [path, csv_path, *pngs]

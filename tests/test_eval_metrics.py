@@ -1,0 +1,161 @@
+"""Grasp evaluation metrics: Ferrari-Canny epsilon quality and penetration depth / volume."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from scipy.optimize import minimize
+
+from conftest import hand_model
+from dexfg_framework.evaluate.penetration import (hand_object_penetration, overlap_volume, self_penetration,
+                                                  voxel_centres)
+from dexfg_framework.evaluate.quality import contact_wrenches, epsilon_quality, grasp_epsilon
+from dexfg_framework.geometry.sdf import sdf_box
+from dexfg_framework.registry import get_registry
+
+H = 0.01  # half edge of the 2 cm test cube, metres
+FACES = np.array([[H, 0, 0], [-H, 0, 0], [0, H, 0], [0, -H, 0], [0, 0, H], [0, 0, -H]])
+#: twelve contacts, two per face, off the face centres (a generic force-closure set with friction)
+_OFF = np.array([[0, 4, 4], [0, -4, -4], [4, 0, 4], [-4, 0, -4], [4, 4, 0], [-4, -4, 0]]) * 1e-3
+TWO_PER_FACE = np.concatenate([FACES + _OFF, FACES - _OFF])
+
+
+def _inward(points):
+    """Inward normals of contacts on the faces of the cube [-H, H]^3."""
+    return -np.where(np.abs(points) >= H - 1e-12, np.sign(points), 0.0)
+
+
+def _support_minimum(w, starts=60, seed=0):
+    """min over unit u of max_i u . w_i, by SLSQP on the epigraph form from random starts on the sphere."""
+    d = w.shape[1]
+    cons = [{"type": "eq", "fun": lambda x: x[:d] @ x[:d] - 1.0, "jac": lambda x: np.r_[2 * x[:d], 0.0]},
+            {"type": "ineq", "fun": lambda x: x[d] - w @ x[:d], "jac": lambda x: np.c_[-w, np.ones(len(w))]}]
+    rng = np.random.default_rng(seed)
+    best = np.inf
+    for _ in range(starts):
+        u = rng.normal(size=d)
+        u /= np.linalg.norm(u)
+        r = minimize(lambda x: x[d], np.r_[u, (w @ u).max()], jac=lambda x: np.r_[np.zeros(d), 1.0],
+                     constraints=cons, method="SLSQP", options={"ftol": 1e-12, "maxiter": 500})
+        u = r.x[:d] / np.linalg.norm(r.x[:d])
+        best = min(best, float((w @ u).max()))
+    return best
+
+
+# ---------------------------------------------------------------- epsilon quality
+
+def test_wrenches_have_unit_edge_forces_inside_the_cone():
+    w = contact_wrenches(FACES, _inward(FACES), np.zeros(3), mu=0.5, n_edges=8)
+    assert w.shape == (48, 6)
+    f = w[:, :3].reshape(6, 8, 3)
+    np.testing.assert_allclose(np.linalg.norm(f, axis=-1), 1.0, atol=1e-12)
+    cos = (f * _inward(FACES)[:, None]).sum(-1)
+    np.testing.assert_allclose(cos, 1 / np.sqrt(1 + 0.25), atol=1e-12)  # every edge on the cone of half-angle atan(mu)
+    # default torque length: the largest |p - centre| (here H): torque rows are (p x f) / H
+    np.testing.assert_allclose(w[:8, 3:], np.cross(FACES[0], f[0]) / H, atol=1e-12)
+
+
+def test_two_opposing_contacts_cannot_resist_torque_about_their_line():
+    w = contact_wrenches(FACES[:2], _inward(FACES[:2]), np.zeros(3), mu=0.5)
+    assert epsilon_quality(w) == 0.0
+
+
+def test_frictionless_face_centres_give_the_octahedron_inradius():
+    w = contact_wrenches(FACES, _inward(FACES), np.zeros(3), mu=0.0)
+    assert epsilon_quality(w[:, :3]) == pytest.approx(1 / np.sqrt(3), abs=1e-9)
+    assert epsilon_quality(w[:3, :3]) == 0.0  # fewer than d + 1 points
+
+
+def test_epsilon_matches_the_support_function_minimum_in_6d():
+    w = contact_wrenches(TWO_PER_FACE, _inward(TWO_PER_FACE), np.zeros(3), mu=0.5)
+    eps = epsilon_quality(w)
+    assert eps > 0
+    assert eps == pytest.approx(_support_minimum(w), abs=1e-3)
+    # one contact per face, off-centre, with mu = 0.3: the origin is outside the hull -> 0
+    off = FACES + np.array([[0, 3, -2], [0, -4, 1], [2, 0, 5], [-1, 0, -3], [4, -2, 0], [-3, 1, 0]]) * 1e-3
+    w_out = contact_wrenches(off, _inward(off), np.zeros(3), mu=0.3)
+    assert _support_minimum(w_out, starts=30) < 0 and epsilon_quality(w_out) == 0.0
+
+
+def test_more_friction_gives_a_larger_epsilon():
+    lo = epsilon_quality(contact_wrenches(TWO_PER_FACE, _inward(TWO_PER_FACE), np.zeros(3), mu=0.3))
+    hi = epsilon_quality(contact_wrenches(TWO_PER_FACE, _inward(TWO_PER_FACE), np.zeros(3), mu=0.8))
+    assert 0 < lo < hi
+
+
+def _cube_samples(n=3000, seed=0):
+    rng = np.random.default_rng(seed)
+    face = rng.integers(0, 6, n)
+    p = rng.uniform(-H, H, (n, 3))
+    axis, sign = face // 2, np.where(face % 2 == 0, 1.0, -1.0)
+    p[np.arange(n), axis] = sign * H
+    normals = np.zeros((n, 3))
+    normals[np.arange(n), axis] = sign
+    return p, normals
+
+
+def test_grasp_epsilon_from_surface_samples():
+    p, n = _cube_samples()
+    far = np.full(len(p), 0.05)
+    assert grasp_epsilon(p, n, far, np.zeros(3)) == (0.0, 0)
+    # the hand touches a 3 mm patch around every face centre
+    on_patch = (np.abs(p) < 0.003).sum(1) == 2
+    eps, k = grasp_epsilon(p, n, np.where(on_patch, 0.0, 0.05), np.zeros(3))
+    assert eps > 0 and 6 <= k <= 24  # a patch straddles at most 4 cells of the 1 cm grid
+    # the +x patch alone pushes only towards -x: no force closure
+    one = on_patch & (p[:, 0] == H)
+    eps1, k1 = grasp_epsilon(p, n, np.where(one, 0.0, 0.05), np.zeros(3))
+    assert eps1 == 0.0 and 1 <= k1 <= 4
+
+
+# ---------------------------------------------------------------- penetration
+
+def _box_sdf(lo, hi):
+    c, half = (np.add(lo, hi)) / 2, torch.tensor((np.subtract(hi, lo)) / 2, dtype=torch.float64)
+    return lambda x: sdf_box(torch.as_tensor(x - c, dtype=torch.float64), half).numpy()
+
+
+def test_voxel_centres_cover_the_box_exactly():
+    c = voxel_centres([0, 0, 0], [0.03, 0.02, 0.02], 0.0025)
+    assert c.shape == (12 * 8 * 8, 3)
+    np.testing.assert_allclose(c.min(0), [0.00125] * 3, atol=1e-15)
+    np.testing.assert_allclose(c.max(0), [0.03 - 0.00125, 0.02 - 0.00125, 0.02 - 0.00125], atol=1e-15)
+
+
+def test_overlap_volume_of_two_boxes():
+    a = _box_sdf([0, 0, 0], [0.02, 0.02, 0.02])
+    b = _box_sdf([0.01, 0, 0], [0.03, 0.02, 0.02])
+    v = overlap_volume(a, b, [0, 0, 0], [0.03, 0.02, 0.02], voxel=0.0025)
+    assert v == pytest.approx(0.01 * 0.02 * 0.02, rel=1e-9)  # 4 cm^3
+    assert overlap_volume(a, b, [0, 0, 0], [0.03, 0.02, 0.02], voxel=0.0025, chunk=100) == v
+    far = _box_sdf([0.05, 0, 0], [0.07, 0.02, 0.02])
+    assert overlap_volume(a, far, [0, 0, 0], [0.07, 0.02, 0.02], voxel=0.0025) == 0.0
+
+
+def test_hand_object_penetration_of_the_gripper():
+    model = hand_model("parallel_gripper")
+    obj = get_registry(load_entrypoints=False).category("mug").instance(0)
+    q = model.named_pose("open", torch.float64)
+    W = torch.eye(4, dtype=torch.float64)[None].clone()
+    W[0, :3, 3] = torch.tensor([0.0, 0.0, 0.5])
+    away = hand_object_penetration(model, q, W, obj)
+    assert away == {"depth_cm": 0.0, "volume_cm3": 0.0}
+    W[0, :3, 3] = torch.as_tensor(obj.mesh.bounds.mean(0))  # palm frame at the object's centre
+    inside = hand_object_penetration(model, q, W, obj)
+    assert inside["depth_cm"] > 0 and inside["volume_cm3"] > 0
+
+
+def test_self_penetration_of_the_shadow_hand():
+    model = hand_model("shadow")
+    W = torch.eye(4, dtype=torch.float64)[None]
+    clean = self_penetration(model, model.named_pose("open", torch.float64), W)
+    assert clean["depth_cm"] < 0.05 and clean["volume_cm3"] == 0.0
+    # thumb opposed and curled into a flexed index finger: thumb and index phalanges overlap
+    q = model.actuated_from_dict(dict(THJ5=0.5, THJ4=1.22, THJ2=0.3, THJ1=0.8, FFJ3=1.4, FFJ2=1.0), torch.float64)
+    assert float(model.self_penetration(model.forward_kinematics(q, W))) > 0
+    hit = self_penetration(model, q, W)
+    assert hit["depth_cm"] > 0 and hit["volume_cm3"] > 0
+    # jointed neighbours overlap at their joints by design: a straight finger counts nothing,
+    # so the flexed-finger pose's volume is the thumb-index overlap alone
+    flexed = self_penetration(model, model.actuated_from_dict(dict(FFJ3=1.4, FFJ2=1.0), torch.float64), W)
+    assert flexed == {"depth_cm": 0.0, "volume_cm3": 0.0}
