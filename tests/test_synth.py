@@ -226,3 +226,36 @@ def test_synthesis_runs_unchanged_for_every_hand(hand, monkeypatch):
     assert np.isfinite(rec["losses"]["total"]) and rec["refined"]["penetration_after_mm"] >= 0
     dropped = model.spec.fingers.drop
     assert not set(dropped) & set(rec["finger_map"])
+
+
+def test_repulsion_is_flat_at_the_demonstrated_separation_and_penalises_coming_closer():
+    from dexfg_framework import canonical
+
+    model = hand_model("shadow")
+    q, W, T, pts = _posed(model)
+    si, sm = canonical.SEGMENT_INDEX["index_distal"], canonical.SEGMENT_INDEX["middle_distal"]
+    seg = torch.as_tensor(model.surface.segment)
+    reg_i, reg_m = pts[seg == si][:30].float(), pts[seg == sm][:30].float()
+    d0 = float(torch.cdist(pts[seg == si], reg_m.double()).min()) * 100  # cm, index to the middle's region
+    d0m = float(torch.cdist(pts[seg == sm], reg_i.double()).min()) * 100
+    assert d0 < 2.5  # neighbouring fingers: within d1 of each other's regions
+
+    def repulsion(target, w, q):
+        q = q.clone().requires_grad_(True)
+        r = grasp_losses(model, q, W, target, q.detach(), W, w)["repulsion"]
+        (g,) = torch.autograd.grad(r.sum(), q)
+        return float(r.detach()), float(g.abs().max())
+
+    target = _target(reg_i, np.zeros(30), {si: reg_i, sm: reg_m})
+    target.demo_separation = {(si, sm): d0, (sm, si): d0m}
+    at_demo, grad = repulsion(target, LossWeights(), q)
+    assert at_demo == pytest.approx(d0 + d0m, abs=1e-3) and grad == 0.0  # the demo is a minimum: no push
+    # without the demo floor (truncation at d1 only) the same configuration is pushed apart
+    _, grad_d1 = repulsion(target, LossWeights(demo_floor=0.0), q)
+    assert grad_d1 > 0.0
+    # the middle finger's region moved 5 mm towards the index: closer than demonstrated -> penalised
+    toward = (reg_i.mean(0) - reg_m.mean(0))
+    closer = _target(reg_i, np.zeros(30), {si: reg_i, sm: reg_m + 0.005 * toward / toward.norm()})
+    closer.demo_separation = target.demo_separation
+    r_closer, _ = repulsion(closer, LossWeights(), q)
+    assert r_closer < at_demo - 0.1  # less repulsion credit, a higher total loss (-lambda2 * repulsion)

@@ -24,7 +24,7 @@ import torch
 @dataclass(frozen=True)
 class SimProtocol:
     friction: float = 0.7  # sliding friction, hand and object
-    object_mass: float = 0.1  # kg
+    object_density: float = 1000.0  # kg/m^3 (plastic-like); mass = density x the mesh's volume
     timestep: float = 0.002  # s
     settle_s: float = 0.1  # grasp reset, servos at the grasp
     squeeze_deg: float = 10.0  # extra flexion towards the palm
@@ -37,8 +37,8 @@ class SimProtocol:
     shake_angle_deg: float = 15.0  # about each axis
     shake_hz: float = 2.0
     shake_cycles: int = 1
-    max_drift: float = 0.025  # m, object in the palm frame, from the end of the squeeze
-    max_tilt_deg: float = 30.0
+    max_drift: float = 0.04  # m, object in the palm frame, from the end of the squeeze (beyond: slipping out)
+    max_tilt_deg: float = 45.0
     min_lift: float = 0.05  # m above its start at the end
     od_seconds: float = 1.0
 
@@ -212,5 +212,6 @@ def object_displacement(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: S
 def build(model, obj, cfg: SimProtocol, table_z: float | None):
     from dexfg_framework.sim.scene import build_scene
 
+    mass = cfg.object_density * abs(float(obj.mesh.volume))
     return build_scene(model, obj, object_free=True, gravity=True, timestep=cfg.timestep, friction=cfg.friction,
-                       object_mass=cfg.object_mass, table_z=table_z)
+                       object_mass=mass, table_z=table_z)

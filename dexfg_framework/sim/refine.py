@@ -1,10 +1,17 @@
-"""MuJoCo refinement of an optimised grasp (the paper's step 6): attempt the grasp in simulation.
+"""MuJoCo refinement of an optimised grasp (the paper's step 6): the grasp resolved in simulation.
 
-The object is static; the hand starts backed off along the palm normal with its fingers opened
-part way, moves in to the optimised palm pose, closes to the optimised joints (the servos cannot
-push through the object or through other fingers), and settles. The joints and palm pose it
-ends at are the refined grasp: the simulator's contact resolution has removed the penetration and
-the self-collision the optimisation left.
+The object is static and the servos hold the optimised joints. Two ways in (``RefineConfig.mode``):
+
+* ``reset`` (default): the hand is placed at the optimised grasp and the simulator's contact
+  resolution pushes every link out of the object and out of the other links, against the servos,
+  by the least motion; the grasp keeps its topology (fingers through a handle stay through it).
+* ``approach``: the hand starts backed off along the palm normal with its fingers opened part way,
+  moves in to the optimised palm pose and closes to the optimised joints (the servos cannot push
+  through the object). Closer to a real execution, but fingers that must thread through an opening
+  get stopped on its rim.
+
+The joints and palm pose it settles at are the refined grasp; the optimised joints remain the servo
+command that holds it (kept in the record).
 """
 from __future__ import annotations
 
@@ -19,6 +26,7 @@ from dexfg_framework.sim.scene import build_scene
 
 @dataclass(frozen=True)
 class RefineConfig:
+    mode: str = "reset"  # "reset" or "approach" (see the module docstring)
     backoff: float = 0.03  # m along -palm normal at the start
     open_fraction: float = 0.5  # start joints: this far from the target towards the open pose
     approach_steps: int = 250
@@ -95,6 +103,19 @@ def refine_grasp(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: RefineCo
     mujoco.mj_forward(m, d)
     pen_before, _ = _penetration(m, d, idx)
 
+    if cfg.mode == "reset":
+        mujoco.mj_resetData(m, d)
+        _place_hand(m, d, idx, model, q_t[0].numpy(), W)
+        _set_palm(m, d, idx, model, W)
+        d.ctrl[:] = q_t[0].numpy()
+        mujoco.mj_forward(m, d)
+        for _ in range(cfg.close_steps + cfg.settle_steps):
+            mujoco.mj_step(m, d)
+        return _result(m, d, idx, model, pen_before, t0)
+    if cfg.mode != "approach":
+        from dexfg_framework.errors import DexfgError
+
+        raise DexfgError(f"refinement mode {cfg.mode!r}: choose reset or approach")
     # start: backed off along the palm normal, fingers part open
     q_open = model.clamp(model.named_pose("open", torch.float64))[0].numpy()
     q_start = q_t[0].numpy() + cfg.open_fraction * (q_open - q_t[0].numpy())
@@ -117,6 +138,10 @@ def refine_grasp(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: RefineCo
         mujoco.mj_step(m, d)
     for _ in range(cfg.settle_steps):
         mujoco.mj_step(m, d)
+    return _result(m, d, idx, model, pen_before, t0)
+
+
+def _result(m, d, idx, model, pen_before: float, t0: float) -> RefineResult:
     pen_after, contacts = _penetration(m, d, idx)
     act_q = np.array([d.qpos[idx.hand_joint_qpos[model.joint_names.index(n)]] for n in model.actuated_joint_names])
     q_ref = model.clamp(torch.as_tensor(act_q)[None])

@@ -37,7 +37,7 @@ def _quat_wxyz(R: np.ndarray) -> np.ndarray:
     return q
 
 
-def convex_pieces(mesh, max_hulls: int = 16, resolution: int = 100_000) -> list[tuple[np.ndarray, np.ndarray]]:
+def convex_pieces(mesh, max_hulls: int = 64, resolution: int = 400_000) -> list[tuple[np.ndarray, np.ndarray]]:
     """(vertices, faces) of convex pieces approximating ``mesh`` (V-HACD), cached by mesh content."""
     h = hashlib.sha256()
     h.update(np.ascontiguousarray(mesh.vertices, dtype=np.float64).tobytes())

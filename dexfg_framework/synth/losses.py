@@ -7,7 +7,12 @@
   at the hand samples, compared per segment with the demonstrating hand's) + lambda1 * sum_i
   dis(M^i, O^{M^i}) (each hand segment to the object region its demo counterpart touched)
   - lambda2 * sum_i sum_{j != i} min(dis(M^i, O^{M^j}), d1) (other segments' regions repel,
-  truncated at d1; the paper prints max, which would have no gradient below d1).
+  truncated at d1; the paper prints max, which would have no gradient below d1). An addition
+  (``demo_floor``, on by default): each pair is truncated at the smaller of d1 and the distance
+  the demonstrating hand's segment i itself kept from region j. Without it, neighbouring phalanges
+  (always within d1 of each other's regions) and tight precision grasps (a pen's tripod regions lie
+  1-2 cm apart) are pushed apart by more than the attraction pulls them in, and the optimum leaves
+  the demonstrated grasp; with it, the demonstration's own configuration is a minimum of the term.
 * L_A, anchors: sum_i [dis(A^i, O^{A^i}) > d2] * dis(A^i, O^{A^i}).
 * L_G, gesture: lambda3 |q - q^|_1 + lambda4 |t - t^|_1 + lambda5 D(R, R^) (quaternion distance).
 * L_IP, interpenetration: lambda6 * sum relu(-SDF_hand(object samples)); also (an addition,
@@ -43,6 +48,7 @@ class LossWeights:
     lambda1: float = 5.0  # pair-wise attraction
     lambda2: float = 2.0  # non-pair repulsion
     d1: float = 2.5  # cm, repulsion truncation
+    demo_floor: float = 1.0  # 1: truncate each pair at min(d1, the demonstration's own distance); 0: at d1
     anchor: float = 1.0  # L_A
     d2: float = 1.0  # cm, anchor activation
     lambda3: float = 5.0  # joints
@@ -99,14 +105,15 @@ def grasp_losses(model, q: torch.Tensor, wrist: torch.Tensor, target, init_q: to
     # pair-wise attraction and non-pair repulsion between segments and contact regions
     pairs = target.pair_tensors(model) if (w.lambda1 or w.lambda2) else None
     if pairs is not None:
-        idx, reg, same = pairs
+        idx, reg, same, sep = pairs
         hand = pts[:, idx.reshape(-1)]  # (B, nS * Ks, 3)
         R = reg.to(q).reshape(-1, 3)  # (nR * Kr, 3)
         d = torch.cdist(hand, R[None].expand(B, -1, -1))  # (B, nS*Ks, nR*Kr)
         d = d.reshape(B, idx.shape[0], idx.shape[1], reg.shape[0], reg.shape[1]).amin(dim=(2, 4)) * CM
         m = same.to(q.device)
         out["attraction"] = (d * m).sum((1, 2))
-        out["repulsion"] = (torch.clamp(d, max=w.d1) * ~m).sum((1, 2))
+        floor = torch.clamp(sep.to(q), max=w.d1) if w.demo_floor else torch.full_like(sep.to(q), w.d1)
+        out["repulsion"] = (torch.minimum(d, floor) * ~m).sum((1, 2))
     else:
         out["attraction"], out["repulsion"] = zero, zero
 

@@ -43,6 +43,8 @@ class GraspTarget:
     anchor_regions: dict[str, torch.Tensor]  # anchor name -> (M, 3)
     hand_segment_contact: dict[int, float]  # segment -> mean demo hand contact Omega_M^
     sdf: object  # SDFGrid of the object: differentiable (..., 3) -> (...)
+    # (segment, region segment) -> how far the demonstrating hand's segment was from that region, cm
+    demo_separation: dict[tuple[int, int], float] = field(default_factory=dict)
     _index: dict = field(default_factory=dict, repr=False)
 
     def segment_points(self, model) -> dict[int, torch.Tensor]:
@@ -60,8 +62,9 @@ class GraspTarget:
 
     def pair_tensors(self, model):
         """Padded tensors for the pair-wise terms: (nS, SEGMENT_SAMPLES) hand-sample indices of the
-        segments this hand has, (nR, REGION_SAMPLES, 3) region points, and the (nS, nR) bool mask
-        of matching pairs. Padding repeats samples, so minima are unchanged."""
+        segments this hand has, (nR, REGION_SAMPLES, 3) region points, the (nS, nR) bool mask
+        of matching pairs and the (nS, nR) demonstration's segment-to-region distances in cm (inf:
+        unknown). Padding repeats samples, so minima are unchanged."""
         key = ("pairs", id(model))
         if key not in self._index:
             segs = self.segment_points(model)
@@ -74,7 +77,9 @@ class GraspTarget:
                 reg = torch.stack([torch.as_tensor(np.resize(self.segment_regions[r].numpy(), (REGION_SAMPLES, 3)))
                                    for r in reg_ids])
                 same = torch.tensor([[s == r for r in reg_ids] for s in seg_ids])
-                self._index[key] = (idx, reg, same)
+                sep = torch.tensor([[self.demo_separation.get((s, r), float("inf")) for r in reg_ids]
+                                    for s in seg_ids])
+                self._index[key] = (idx, reg, same, sep)
         return self._index[key]
 
     def anchor_tensors(self, model):
@@ -137,6 +142,17 @@ def make_target(maps, obj, finger_map: dict[str, str], scale: float = 1.0, sdf_r
         renamed = _rename(name, played_by)
         if renamed is not None and renamed in canonical.SEGMENT_INDEX:
             hand_contact[canonical.SEGMENT_INDEX[renamed]] = float(value)
+    # how far each demonstrating segment was from every other segment's region (scaled, cm)
+    separation: dict[tuple[int, int], float] = {}
+    hand_seg = np.asarray(maps.hand_segment)
+    for hs in np.unique(hand_seg[hand_seg >= 0]):
+        name = _rename(canonical.SEGMENTS[hs], played_by)
+        if name is None or name not in canonical.SEGMENT_INDEX:
+            continue
+        H = maps.hand_points[hand_seg == hs] * scale
+        for r, rows in regions.items():
+            d = np.linalg.norm(H[:, None] - P[np.asarray(rows)][None], axis=-1).min()
+            separation[(canonical.SEGMENT_INDEX[name], r)] = float(d) * 100.0
     contact = maps.object_contact.copy()
     dropped = maps.object_in_contact & (maps.object_segment >= 0) & np.array(
         [_rename(canonical.SEGMENTS[s], played_by) is None if s >= 0 else False for s in maps.object_segment])
@@ -144,4 +160,4 @@ def make_target(maps, obj, finger_map: dict[str, str], scale: float = 1.0, sdf_r
     sobj = obj.scaled(scale)
     return GraspTarget(sobj, torch.as_tensor(P, dtype=torch.float32), torch.as_tensor(contact, dtype=torch.float32),
                        {s: pick(r) for s, r in regions.items()}, {a: pick(r) for a, r in anchors.items()},
-                       hand_contact, sobj.sdf_grid(sdf_resolution))
+                       hand_contact, sobj.sdf_grid(sdf_resolution), separation)
