@@ -66,7 +66,10 @@ def _synth_job(job):
 
     cat = get_registry().category(category)
     test = list(cat.spec.split.test)[:instances]
-    ds = synthesize(hand, category, out, test, cfg)
+    try:
+        ds = synthesize(hand, category, out, test, cfg)
+    except Exception as e:  # reported, the other jobs go on; a rerun resumes this one
+        return row, category, f"FAILED {type(e).__name__}: {e}", time.perf_counter() - t0
     return row, category, len(ds), time.perf_counter() - t0
 
 
@@ -89,7 +92,7 @@ def main(argv=None) -> int:
 
         with mp.get_context("spawn").Pool(args.workers) as pool:
             for row, cat, n, sec in pool.imap_unordered(_synth_job, jobs):
-                print(f"synth {row:22s} {cat:12s} {n:3d} grasps {sec:7.1f} s  (elapsed {time.perf_counter() - t0:.0f} s)",
+                print(f"synth {row:22s} {cat:12s} {n} grasps {sec:7.1f} s  (elapsed {time.perf_counter() - t0:.0f} s)",
                       flush=True)
     t_synth = time.perf_counter() - t0
     from dexfg_framework.evaluate.metrics import EvalConfig
@@ -108,10 +111,16 @@ def main(argv=None) -> int:
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
     print(markdown_tables(summary))
     if args.report:
-        setup = (f"Setup: {len(args.categories)} categories x {args.instances} test instances x {args.grasps} grasps "
-                 f"per method; rows {', '.join(args.rows)}. Command: `python benchmarks/run_paper_benchmark.py "
-                 f"--out {args.out} --report {args.report}`; synthesis {t_synth / 60:.1f} min, total "
-                 f"{(time.perf_counter() - t0) / 60:.1f} min on {os.cpu_count()} CPU cores.\n\n{PAPER}\n")
+        lines = ["| method | categories | objects | grasps |", "|---|---|---|---|"]
+        for m in summary["methods"]:
+            rm = [r for r in results if r["method"] == m]
+            lines.append(f"| {m} | {len({r['category'] for r in rm})} | {len({(r['category'], r['instance']) for r in rm})}"
+                         f" | {len(rm)} |")
+        setup = (f"Setup: the held-out test instances of each category, {args.grasps} grasps per object and method "
+                 f"(what each row holds is below). Command: `python benchmarks/run_paper_benchmark.py --out {args.out} "
+                 f"--report {args.report}` (`--rows`, `--instances` for a smaller run); this run: "
+                 f"{'synthesis done before, ' if args.evaluate_only else f'synthesis {t_synth / 60:.1f} min, '}"
+                 f"total {(time.perf_counter() - t0) / 60:.1f} min on {os.cpu_count()} CPU cores.\n\n" + "\n".join(lines) + f"\n\n{PAPER}\n")
         write_report(summary, results, args.report, cfg, "DexFG paper benchmark (simulation)", setup)
     return 0
 

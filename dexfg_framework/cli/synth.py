@@ -20,6 +20,8 @@ def add_parser(sub) -> None:
     s.add_argument("--off", nargs="+", default=(), metavar="TERM",
                    help="loss terms (L_C, L_A, L_G, L_IP, L_SP) or weights set to 0 (ablations)")
     s.add_argument("--no-refine", action="store_true", help="skip the MuJoCo refinement")
+    s.add_argument("--refine-mode", choices=["reset", "approach"], default=None,
+                   help="reset: the grasp placed and resolved by MuJoCo (default); approach: backed off, moved in, closed")
     s.add_argument("--seed", type=int, default=None)
     s.add_argument("--render", action="store_true", help="a PNG per object under OUT/renders/")
     s.add_argument("--out", required=True, help="dataset folder (created, or resumed)")
@@ -50,7 +52,8 @@ def cmd_synth(args) -> int:
         reg.planner(args.planner)
     idx = instance_list(cat, args.instances, args.objects)
     cfg = config_with(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
-                      seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps)
+                      seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
+                      refine_mode=args.refine_mode)
     from tqdm import tqdm
 
     bar = {"b": None}

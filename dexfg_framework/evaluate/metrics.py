@@ -145,8 +145,10 @@ class GraspEvaluator:
             out["failed_phase"] = sr["failed_phase"]
             out["max_drift_cm"] = round(sr["max_drift_cm"], 3)
             out["object_displacement_cm"] = object_displacement(model, obj, q, W, cfg.protocol, q_cmd)
-        out["time_planning_s"] = (record.get("timing") or {}).get("planning_per_grasp")
-        out["time_grasp_s"] = (record.get("timing") or {}).get("per_grasp")
+        tm = record.get("timing") or {}
+        if "grasps" in tm:  # the paper's time per grasp: sampling (mapping + planner) and refinement
+            out["time_planning_s"] = (tm["mapping"] + tm["optimization"] + tm["refinement"]) / max(tm["grasps"], 1)
+        out["time_grasp_s"] = tm.get("per_grasp")
         out["eval_seconds"] = round(time.perf_counter() - t0, 3)
         return {k: (round(v, 6) if isinstance(v, float) else v) for k, v in out.items()}
 

@@ -23,7 +23,7 @@ import torch
 
 @dataclass(frozen=True)
 class SimProtocol:
-    friction: float = 0.7  # sliding friction, hand and object
+    friction: float = 1.0  # sliding friction, hand, object and table (MuJoCo's default, the hand specs' value)
     object_density: float = 1000.0  # kg/m^3 (plastic-like); mass = density x the mesh's volume
     timestep: float = 0.002  # s
     settle_s: float = 0.1  # grasp reset, servos at the grasp

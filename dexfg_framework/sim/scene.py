@@ -37,6 +37,13 @@ def _quat_wxyz(R: np.ndarray) -> np.ndarray:
     return q
 
 
+def _solid(v: np.ndarray, min_thickness: float = 2e-5) -> bool:
+    """Whether points (V, 3) span a solid: MuJoCo refuses flat (coplanar) hull pieces."""
+    c = np.asarray(v, np.float64) - np.mean(v, axis=0)
+    sv = np.linalg.svd(c, compute_uv=False)
+    return len(sv) == 3 and sv[2] / np.sqrt(len(v)) > min_thickness and sv[2] > 1e-4 * sv[0]
+
+
 def convex_pieces(mesh, max_hulls: int = 64, resolution: int = 400_000) -> list[tuple[np.ndarray, np.ndarray]]:
     """(vertices, faces) of convex pieces approximating ``mesh`` (V-HACD), cached by mesh content."""
     h = hashlib.sha256()
@@ -48,7 +55,7 @@ def convex_pieces(mesh, max_hulls: int = 64, resolution: int = 400_000) -> list[
         try:
             with np.load(path, allow_pickle=False) as z:
                 n = int(z["n"])
-                return [(z[f"v{i}"], z[f"f{i}"]) for i in range(n)]
+                return [(z[f"v{i}"], z[f"f{i}"]) for i in range(n) if _solid(z[f"v{i}"])]
         except (OSError, ValueError, KeyError):
             pass
     try:
@@ -60,7 +67,7 @@ def convex_pieces(mesh, max_hulls: int = 64, resolution: int = 400_000) -> list[
     for p in parts:
         v = np.asarray(p["vertices"] if isinstance(p, dict) else p.vertices, dtype=np.float64)
         f = np.asarray(p["faces"] if isinstance(p, dict) else p.faces, dtype=np.int64)
-        if len(v) >= 4 and len(f) >= 4:
+        if len(v) >= 4 and len(f) >= 4 and _solid(v):
             out.append((v, f))
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + f".{os.getpid()}.tmp.npz")

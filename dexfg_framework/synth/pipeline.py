@@ -268,7 +268,8 @@ LOSS_GROUPS = {
 
 def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, seeds: int | None = None,
                 init: str | None = None, refine: bool | None = None, seed: int | None = None,
-                off: tuple[str, ...] = (), planner: str | None = None, grasps: int | None = None) -> SynthConfig:
+                off: tuple[str, ...] = (), planner: str | None = None, grasps: int | None = None,
+                refine_mode: str | None = None) -> SynthConfig:
     """A SynthConfig with CLI-style overrides (``off``: loss weights, or the paper's terms L_C, L_A,
     L_G, L_IP, L_SP, set to 0)."""
     off = tuple(w for name in off for w in LOSS_GROUPS.get(name, (name,)))
@@ -294,6 +295,10 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
         kw["seed"] = seed
     if planner is not None:
         kw["planner"] = planner
+    if refine_mode is not None:
+        if refine_mode not in ("reset", "approach"):
+            raise DexfgError(f"--refine-mode {refine_mode!r}: choose reset or approach")
+        kw["refinement"] = replace(base.refinement, mode=refine_mode)
     if grasps is not None:
         if grasps < 1:
             raise DexfgError(f"--grasps {grasps}: give at least 1")
