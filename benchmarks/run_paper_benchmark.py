@@ -119,8 +119,8 @@ def main(argv=None) -> int:
         setup = (f"Setup: the held-out test instances of each category, {args.grasps} grasps per object and method "
                  f"(what each row holds is below). Command: `python benchmarks/run_paper_benchmark.py --out {args.out} "
                  f"--report {args.report}` (`--rows`, `--instances` for a smaller run); this run: "
-                 f"{'synthesis done before, ' if args.evaluate_only else f'synthesis {t_synth / 60:.1f} min, '}"
-                 f"total {(time.perf_counter() - t0) / 60:.1f} min on {os.cpu_count()} CPU cores.\n\n" + "\n".join(lines) + f"\n\n{PAPER}\n")
+                 f"{'tables from the datasets and evaluations made before (cached), ' if args.evaluate_only else f'synthesis {t_synth / 60:.1f} min, '}"
+                 f"{os.cpu_count()} CPU cores, {(time.perf_counter() - t0) / 60:.1f} min.\n\n" + "\n".join(lines) + f"\n\n{PAPER}\n")
         write_report(summary, results, args.report, cfg, "DexFG paper benchmark (simulation)", setup)
     return 0
 

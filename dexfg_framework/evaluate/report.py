@@ -194,21 +194,21 @@ def plots(summary: dict, results: list[dict], out_dir: Path) -> list[Path]:
     methods = list(summary["methods"])
     cats = sorted(summary["categories"])
     files = []
-    fig, ax = plt.subplots(figsize=(10, 3.6), dpi=90)
+    fig, ax = plt.subplots(figsize=(12, 3.8), dpi=80)
     width = 0.8 / max(len(methods), 1)
     for k, m in enumerate(methods):
         sr = [summary["methods"][m]["categories"].get(c, {}).get("success_rate") or 0.0 for c in cats]
         ax.bar(np.arange(len(cats)) + k * width - 0.4 + width / 2, sr, width, label=m)
     ax.set_xticks(np.arange(len(cats)), cats, rotation=30, ha="right", fontsize=8)
     ax.set_ylabel("success rate")
-    ax.set_ylim(0, 1)
-    ax.legend(fontsize=7, ncol=3)
+    ax.set_ylim(0, 1.02)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.set_title("Simulation success by category")
     fig.tight_layout()
     files.append(out_dir / "success_by_category.png")
     fig.savefig(files[-1])
     plt.close(fig)
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.2), dpi=90)
+    fig, axes = plt.subplots(1, 2, figsize=(12, 3.4), dpi=80)
     for m in methods:
         rm = [r for r in results if r.get("method") == m]
         for ax, field, name in ((axes[0], "penetration_depth_cm", "hand-object penetration depth (cm)"),
@@ -217,7 +217,7 @@ def plots(summary: dict, results: list[dict], out_dir: Path) -> list[Path]:
             ax.hist(v, bins=np.linspace(0, 3, 31), histtype="step", label=m)
             ax.set_xlabel(name)
     axes[0].set_ylabel("grasps")
-    axes[1].legend(fontsize=7)
+    axes[1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     files.append(out_dir / "penetration_histograms.png")
     fig.savefig(files[-1])
