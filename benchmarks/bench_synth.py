@@ -33,7 +33,7 @@ def main() -> None:
     stages: dict[str, list[float]] = {}
     for i in args.instances:
         rec = syn.synthesize_one(int(i))
-        t = rec["timing"]
+        t = {k: rec["timing"][k] for k in ("contact", "mapping", "optimization", "refinement", "total")}
         for k, v in t.items():
             stages.setdefault(k, []).append(v)
         print(f"  {rec['instance']}: " + ", ".join(f"{k} {v:.2f} s" for k, v in t.items())
