@@ -42,14 +42,6 @@ class EvalConfig:
         return hashlib.sha256(json.dumps(self.as_dict(), sort_keys=True).encode()).hexdigest()[:16]
 
 
-def pose_from_record(pose: dict) -> torch.Tensor:
-    """(1, 4, 4) float64 palm pose from a record's ``{"position", "quaternion_wxyz"}``."""
-    from dexfg_framework.geometry.transforms import pose_to_matrix
-
-    return pose_to_matrix(torch.tensor([pose["position"]], dtype=torch.float64),
-                          torch.tensor([pose["quaternion_wxyz"]], dtype=torch.float64))
-
-
 def hand_rotation_distance(q1, q2) -> float:
     """2 arccos |<q1, q2>| of two wxyz quaternions, radians (0 .. pi)."""
     a = np.asarray(q1, np.float64) / np.linalg.norm(q1)
@@ -85,11 +77,13 @@ def grasp_quality(model, q: torch.Tensor, wrist: torch.Tensor, obj, cfg: EvalCon
 def final_grasp(model, record: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, str]:
     """A record's final grasp: (1, Ja) joints, (1, 4, 4) palm pose, (1, Ja) the servo command that
     holds it (a refined grasp's optimised joints), and which grasp it is."""
+    from dexfg_framework.contact.author import pose_to_wrist
+
     which = "refined" if record.get("refined") else "optimized"
     g = record[which]
     q = model.actuated_from_dict(g["q"], torch.float64)
     command = model.actuated_from_dict(record["optimized"]["q"], torch.float64)
-    return q, pose_from_record(g["wrist"]), command, which
+    return q, pose_to_wrist(g["wrist"]["position"], g["wrist"]["quaternion_wxyz"]), command, which
 
 
 class GraspEvaluator:
@@ -105,10 +99,7 @@ class GraspEvaluator:
 
     def target(self, instance: str):
         if instance not in self._targets:
-            from dexfg_framework.synth.target import make_target
-
-            obj = self.syn.category.instance(instance)
-            self._targets[instance] = make_target(self.syn.contact_for(obj), obj, self.syn.finger_map, self.syn.scale)
+            self._targets[instance] = self.syn.target_for(self.syn.category.instance(instance))
         return self._targets[instance]
 
     @torch.no_grad()

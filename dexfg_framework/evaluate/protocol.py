@@ -20,6 +20,8 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import torch
 
+from dexfg_framework.sim.refine import _palm_pose, reset_hand
+
 
 @dataclass(frozen=True)
 class SimProtocol:
@@ -68,11 +70,17 @@ def _object_pose(d, idx) -> tuple[np.ndarray, np.ndarray]:
     return d.xpos[idx.object_body].copy(), d.xmat[idx.object_body].reshape(3, 3).copy()
 
 
-def _palm(d, idx, model) -> np.ndarray:
-    T = np.eye(4)
-    T[:3, :3] = d.xmat[idx.root_body].reshape(3, 3)
-    T[:3, 3] = d.xpos[idx.root_body]
-    return T @ model.T_root_palm
+def _reset(m, idx, model, q: torch.Tensor, wrist: torch.Tensor, q_command: torch.Tensor | None):
+    """MjData with the hand placed at (1, Ja) ``q`` and palm pose (1, 4, 4) ``wrist``, its weld target
+    there and its servos at ``q_command`` (default ``q``). Returns (data, command, palm) as numpy."""
+    import mujoco
+
+    qa = q.detach().double()[0].numpy()
+    qc = qa if q_command is None else q_command.detach().double()[0].numpy()
+    W = wrist.detach().double()[0].numpy()
+    d = mujoco.MjData(m)
+    reset_hand(m, d, idx, model, qa, W, qc)
+    return d, qc, W
 
 
 def _rot(axis: int, angle: float) -> np.ndarray:
@@ -96,18 +104,11 @@ def simulate_success(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: SimP
     """
     import mujoco
 
-    from dexfg_framework.sim.refine import _place_hand, _set_palm
+    from dexfg_framework.sim.refine import _set_palm
 
     table_z = float(obj.mesh.bounds[0, 2]) - 1e-4
     m, idx = build(model, obj, cfg, table_z)
-    d = mujoco.MjData(m)
-    qa = q.detach().double()[0].numpy()
-    qc = qa if q_command is None else q_command.detach().double()[0].numpy()
-    W = wrist.detach().double()[0].numpy()
-    _place_hand(m, d, idx, model, qa, W)
-    _set_palm(m, d, idx, model, W)
-    d.ctrl[:] = qc
-    mujoco.mj_forward(m, d)
+    d, qc, W = _reset(m, idx, model, q, wrist, q_command)
     dt = cfg.timestep
     out = {"success": False, "failed_phase": None, "max_drift_cm": 0.0, "max_tilt_deg": 0.0, "lifted_cm": 0.0}
     z0 = _object_pose(d, idx)[0][2]
@@ -123,13 +124,13 @@ def simulate_success(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: SimP
         d.ctrl[:] = qc + (q_sq - qc) * min(1.0, 2.0 * (k + 1) / n)  # ramp in the first half, then hold
         mujoco.mj_step(m, d)
     # reference: the object in the palm frame after the squeeze
-    P = _palm(d, idx, model)
+    P = _palm_pose(m, d, idx, model)
     p_obj, R_obj = _object_pose(d, idx)
     ref_p = P[:3, :3].T @ (p_obj - P[:3, 3])
     ref_R = P[:3, :3].T @ R_obj
 
     def held() -> bool:
-        P = _palm(d, idx, model)
+        P = _palm_pose(m, d, idx, model)
         p, R = _object_pose(d, idx)
         drift = float(np.linalg.norm(P[:3, :3].T @ (p - P[:3, 3]) - ref_p))
         Rr = ref_R.T @ (P[:3, :3].T @ R)
@@ -193,16 +194,8 @@ def object_displacement(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: S
     fixed at the grasp (servos holding ``q_command``, default ``q``)."""
     import mujoco
 
-    from dexfg_framework.sim.refine import _place_hand, _set_palm
-
     m, idx = build(model, obj, cfg, None)
-    d = mujoco.MjData(m)
-    qa = q.detach().double()[0].numpy()
-    W = wrist.detach().double()[0].numpy()
-    _place_hand(m, d, idx, model, qa, W)
-    _set_palm(m, d, idx, model, W)
-    d.ctrl[:] = qa if q_command is None else q_command.detach().double()[0].numpy()
-    mujoco.mj_forward(m, d)
+    d, *_ = _reset(m, idx, model, q, wrist, q_command)
     c0 = d.xipos[idx.object_body].copy()
     for _ in range(max(int(round(cfg.od_seconds / cfg.timestep)), 1)):
         mujoco.mj_step(m, d)

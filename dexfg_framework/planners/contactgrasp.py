@@ -33,5 +33,4 @@ class ContactGraspPlanner(Planner):
         contact = res.terms_all["object_map"]
         order = sorted(range(q0.shape[0]), key=lambda i: float(contact[i]))[:n_grasps]
         return [PlannedGrasp(res.q_all[i:i + 1].double(), res.wrist_all[i:i + 1].double(), float(contact[i]),
-                             {"losses": {k: round(float(v[i]), 6) for k, v in res.terms_all.items()},
-                              "contact_map_error": round(float(contact[i]), 6)}) for i in order]
+                             {"contact_map_error": round(float(contact[i]), 6)}) for i in order]

@@ -19,10 +19,9 @@ class DexFGPlanner(Planner):
                              cfg, seed=seed)
         out = []
         for i in res.ranked()[:n_grasps]:
-            terms = {k: round(float(v[i]), 6) for k, v in res.terms_all.items()}
             out.append(PlannedGrasp(res.q_all[i:i + 1].double(), res.wrist_all[i:i + 1].double(),
                                     float(res.loss_all[i]),
-                                    {"losses": terms, "seed_index": i, "convergence_step": res.convergence_step(seed=i),
+                                    {"seed_index": i, "convergence_step": res.convergence_step(seed=i),
                                      "loss_start": round(float(res.history[0, i]), 6),
                                      "loss_curve": [round(float(v), 4) for v in res.history[:, i]]}))
         return out

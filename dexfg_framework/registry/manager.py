@@ -113,40 +113,37 @@ class Registry:
         """The hand ``name``; an unknown name lists what is installed and suggests the close match."""
         return self._lookup("hand", name, self.hands())
 
+    def _load_classes(self, kind: str, hook_name: str, base: type) -> dict[str, type]:
+        """name -> class from a hook that returns classes: non-subclasses of ``base`` (or ones without a
+        ``name``) become problems, two different classes under one name an error."""
+        found: dict[str, type] = {}
+        for plugin, cls in self._collect(hook_name):
+            if not (isinstance(cls, type) and issubclass(cls, base) and getattr(cls, "name", "")):
+                self.problems.append(f"plugin {plugin!r}: {hook_name} returned {cls!r}, "
+                                     f"not a {base.__name__} subclass with a name")
+                continue
+            if cls.name in found and found[cls.name] is not cls:
+                raise DuplicateNameError(f"{kind} {cls.name!r} is provided twice ({found[cls.name].__module__} "
+                                         f"and {cls.__module__}); uninstall or disable one")
+            found[cls.name] = cls
+        return found
+
     def generators(self) -> dict[str, type]:
         """name -> procedural shape generator class."""
         if "generators" not in self._cache:
             from dexfg_framework.objects.generator import ShapeGenerator
 
-            gens: dict[str, type] = {}
-            for plugin, cls in self._collect("dexfg_register_shape_generators"):
-                if not (isinstance(cls, type) and issubclass(cls, ShapeGenerator)):
-                    self.problems.append(f"plugin {plugin!r}: dexfg_register_shape_generators returned {cls!r}, "
-                                         "not a ShapeGenerator subclass")
-                    continue
-                if cls.name in gens and gens[cls.name] is not cls:
-                    raise DuplicateNameError(f"shape generator {cls.name!r} is provided twice "
-                                             f"({gens[cls.name].__module__} and {cls.__module__})")
-                gens[cls.name] = cls
-            self._cache["generators"] = gens
+            self._cache["generators"] = self._load_classes("shape generator", "dexfg_register_shape_generators",
+                                                           ShapeGenerator)
         return self._cache["generators"]
 
     def planners(self) -> dict[str, type]:
-        """name -> grasp planner class (DexFG's own and the baselines, plus any plugin's)."""
+        """name -> grasp planner class (DexFG's own and the baselines, plus any plugin's), sorted by name."""
         if "planners" not in self._cache:
             from dexfg_framework.planners.base import Planner
 
-            found: dict[str, type] = {}
-            for plugin, cls in self._collect("dexfg_register_planners"):
-                if not (isinstance(cls, type) and issubclass(cls, Planner) and cls.name):
-                    self.problems.append(f"plugin {plugin!r}: dexfg_register_planners returned {cls!r}, "
-                                         "not a Planner subclass with a name")
-                    continue
-                if cls.name in found and found[cls.name] is not cls:
-                    raise DuplicateNameError(f"planner {cls.name!r} is provided twice ({found[cls.name].__module__} "
-                                             f"and {cls.__module__}); uninstall or disable one")
-                found[cls.name] = cls
-            self._cache["planners"] = dict(sorted(found.items()))
+            self._cache["planners"] = dict(sorted(self._load_classes("planner", "dexfg_register_planners",
+                                                                     Planner).items()))
         return self._cache["planners"]
 
     def planner(self, name: str) -> type:

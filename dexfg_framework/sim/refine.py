@@ -81,6 +81,18 @@ def _place_hand(m, d, idx, model, q: np.ndarray, W_palm: np.ndarray) -> None:
     d.qpos[root_q:root_q + 3], d.qpos[root_q + 3:root_q + 7] = _root_pose(model, W_palm)
 
 
+def reset_hand(m, d, idx, model, q: np.ndarray, W_palm: np.ndarray, ctrl: np.ndarray) -> None:
+    """Reset ``d`` with the hand at actuated joints (Ja,) ``q`` and palm pose (4, 4) ``W_palm``, its weld
+    target there and its servos commanded to ``ctrl``; kinematics computed."""
+    import mujoco
+
+    mujoco.mj_resetData(m, d)
+    _place_hand(m, d, idx, model, q, W_palm)
+    _set_palm(m, d, idx, model, W_palm)
+    d.ctrl[:] = ctrl
+    mujoco.mj_forward(m, d)
+
+
 def _palm_pose(m, d, idx, model) -> np.ndarray:
     T = np.eye(4)
     T[:3, :3] = d.xmat[idx.root_body].reshape(3, 3)
@@ -98,17 +110,11 @@ def refine_grasp(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: RefineCo
     q_t = q.detach().double()
     W = wrist.detach().double()[0].numpy()
 
-    # penetration of the optimised grasp itself, placed kinematically
-    _place_hand(m, d, idx, model, q_t[0].numpy(), W)
-    mujoco.mj_forward(m, d)
+    # the optimised grasp placed as it is: its penetration, and the reset mode's start
+    reset_hand(m, d, idx, model, q_t[0].numpy(), W, q_t[0].numpy())
     pen_before, _ = _penetration(m, d, idx)
 
     if cfg.mode == "reset":
-        mujoco.mj_resetData(m, d)
-        _place_hand(m, d, idx, model, q_t[0].numpy(), W)
-        _set_palm(m, d, idx, model, W)
-        d.ctrl[:] = q_t[0].numpy()
-        mujoco.mj_forward(m, d)
         for _ in range(cfg.close_steps + cfg.settle_steps):
             mujoco.mj_step(m, d)
         return _result(m, d, idx, model, pen_before, t0)
@@ -121,11 +127,7 @@ def refine_grasp(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: RefineCo
     q_start = q_t[0].numpy() + cfg.open_fraction * (q_open - q_t[0].numpy())
     W_start = W.copy()
     W_start[:3, 3] -= cfg.backoff * W[:3, 2]
-    mujoco.mj_resetData(m, d)
-    _place_hand(m, d, idx, model, q_start, W_start)
-    _set_palm(m, d, idx, model, W_start)
-    d.ctrl[:] = q_start
-    mujoco.mj_forward(m, d)
+    reset_hand(m, d, idx, model, q_start, W_start, q_start)
     for k in range(cfg.approach_steps):  # move in
         a = (k + 1) / cfg.approach_steps
         Wk = W_start.copy()

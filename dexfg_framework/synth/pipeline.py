@@ -102,6 +102,11 @@ class Synthesizer:
 
         return diffuse_contact(self.maps, self.demo.object, obj, self.correspondence)
 
+    def target_for(self, obj, maps=None):
+        """The GraspTarget of ``obj`` for this hand: the demo's contact on it (``maps``, default
+        :meth:`contact_for`), relabelled by the finger map, object scaled by the hand's factor."""
+        return make_target(self.contact_for(obj) if maps is None else maps, obj, self.finger_map, self.scale)
+
     def initial_grasp(self, init: Init | None = None) -> tuple[torch.Tensor, dict]:
         """(1, Ja) initial joints by ``init`` and the mapping's figures."""
         init = init or self.cfg.init
@@ -146,7 +151,7 @@ class Synthesizer:
         t_contact = time.perf_counter()
         q0, map_info = self.initial_grasp()
         t_map = time.perf_counter()
-        target = make_target(maps, obj, self.finger_map, self.scale)
+        target = self.target_for(obj, maps)
         W0 = self.demo.wrist.clone().double()
         W0[:, :3, 3] *= self.scale
         if maps is not self.maps:  # carry the palm with the contact: shift by the contact centroid's move
@@ -176,7 +181,6 @@ class Synthesizer:
                     record[field_name] = info.pop(field_name)
             if "seed_index" in info:
                 record["best_seed"] = info.pop("seed_index")
-            info.pop("losses", None)
             record["planner_info"] = info
             aq, fq = _joints(self.model, q_opt)
             record["optimized"] = {"q": aq, "q_full": fq, "wrist": _pose(W_opt)}
