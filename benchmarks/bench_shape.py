@@ -20,7 +20,7 @@ from dexfg_framework.contact.extract import extract_contact
 from dexfg_framework.registry import get_registry
 from dexfg_framework.shape.correspond import Correspondence, diffuse_contact
 from dexfg_framework.shape.model import ShapeModel
-from dexfg_framework.shape.train import TrainConfig, shape_losses, training_data
+from dexfg_framework.shape.train import shape_losses, train_config_for, training_data
 
 
 def _median(f, runs: int) -> float:
@@ -41,7 +41,7 @@ def main() -> None:
     args = ap.parse_args()
     reg = get_registry(load_entrypoints=False)
     cat = reg.category(args.category)
-    cfg = TrainConfig()
+    cfg = train_config_for(cat)
     print(f"category {cat.name}; torch {torch.__version__}, {torch.get_num_threads()} threads, {args.device}")
 
     # one training step of the shipped configuration

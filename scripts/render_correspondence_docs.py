@@ -59,11 +59,33 @@ def pck(reg) -> None:
             "diagonal. Baseline: lay the template's bounding box onto the test instance's, take the nearest",
             "surface point. The paper reports over 0.34 / 0.64 on its four categories.", "",
             "| category | keypoints | PCK@0.01 | PCK@0.02 | baseline @0.01 | baseline @0.02 |",
-            "|---|---|---|---|---|---|", *rows, "", "Per-keypoint and per-instance errors: `pck/<category>.json`.", ""]
+            "|---|---|---|---|---|---|", *rows, "", "Per-keypoint and per-instance errors: `pck/<category>.json`.", "",
+            *_sweep_section()]
     readme = OUT / "README.md"
     old = readme.read_text() if readme.exists() else ""
     keep = old[old.index("## Contact diffusion"):] if "## Contact diffusion" in old else ""
     readme.write_text("\n".join(text) + ("\n" + keep if keep else ""))
+
+
+def _sweep_section() -> list[str]:
+    """The per-category training settings that were tried (docs/correspondence/settings_sweep.json)."""
+    path = OUT / "settings_sweep.json"
+    if not path.is_file():
+        return []
+    sweep = json.loads(path.read_text())
+    lines = ["## Training settings per category", "",
+             "Every category trains on the defaults (box prior, `w_warp` 0.05, 1500 steps) unless its category.yaml",
+             "says otherwise (`shape_training`; recorded in the weights file, `dexfg categories show NAME`). "
+             + sweep["about"], "",
+             "| category | settings | held-out PCK@0.01 | @0.02 | training-instance PCK@0.01 | @0.02 | shipped |",
+             "|---|---|---|---|---|---|---|"]
+    for name, runs in sweep.items():
+        if name in ("about", "notes"):
+            continue
+        for r in runs:
+            lines.append(f"| {name} | {r['settings']} | {r['test'][0]:.3f} | {r['test'][1]:.3f} | {r['train'][0]:.3f} | "
+                         f"{r['train'][1]:.3f} | {'yes' if r.get('chosen') else ''} |")
+    return lines + ["", sweep.get("notes", ""), ""]
 
 
 def pictures(reg, categories: list[str] = PICTURE_CATEGORIES) -> None:

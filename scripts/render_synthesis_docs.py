@@ -4,6 +4,8 @@
 
 --renders: docs/synthesis/<hand>.png, one figure per hand with its grasp on each category's
 instance (diffused contact, 5 seeds x 200 steps, MuJoCo-refined), two views each.
+--against-demo CATEGORY: the demonstration beside Shadow's, Schunk SVH's and Allegro's refined grasps
+on the demonstrated instance (instance 0), to compare the gestures: docs/synthesis/<category>_vs_demo.png.
 --ablation: convergence steps of the optimisation from the mapping init vs the mean pose, direct
 joint mapping and fingertip-only retargeting (Shadow; refinement off), written as a table to
 docs/synthesis/README.md.
@@ -63,6 +65,31 @@ def renders(instance: int) -> None:
         print(f"wrote {OUT / (hand + '.png')}", flush=True)
 
 
+def against_demo(category: str, hands=("shadow", "schunk_svh", "allegro")) -> Path:
+    """The human demonstration and each hand's refined grasp on the same (demonstrated) instance."""
+    from dexfg_framework.contact.demo import load_demo
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.registry import get_registry
+
+    reg = get_registry(load_entrypoints=False)
+    cat = reg.category(category)
+    demo = load_demo(cat.demo_paths()[0], reg, category=cat)
+    items = [(f"demonstration ({demo.object.name})", demo.object, demo.hand)]
+    for hand in hands:
+        rec = Synthesizer(hand, category, SynthConfig()).synthesize_one(0)
+        model = HandModel.from_name(hand, reg)
+        r = rec["refined"]
+        q = torch.tensor([[r["q"][n] for n in model.actuated_joint_names]], dtype=torch.float64)
+        W = pose_to_wrist(r["wrist"]["position"], r["wrist"]["quaternion_wxyz"])
+        obj = cat.instance(rec["instance"]).scaled(rec["scale"])
+        items.append((f"{hand} (refined)", obj, PosedHand.from_model(model, q, W)))
+        print(f"{hand} {category}: loss {rec['losses']['total']:.1f}", flush=True)
+    out = OUT / f"{category}_vs_demo.png"
+    render_grasp_grid(items, out, f"{category}: the demonstration and the synthesised grasps on the same instance")
+    print(f"wrote {out}", flush=True)
+    return out
+
+
 def _steps_to(curve: list[float], level: float) -> int:
     """First step at which the (best-so-far) loss curve is at or below ``level``."""
     best = float("inf")
@@ -106,13 +133,24 @@ def ablation(instance: int) -> None:
             "", "| category | mapping | mean pose | direct joint | fingertip | mean / mapping | direct / mapping | "
             "fingertip / mapping | final loss (mapping, mean, direct, fingertip) |||| ",
             "|---|---|---|---|---|---|---|---|---|---|---|---|", *rows, ""]
-    (OUT / "README.md").write_text("\n".join(text))
+    (OUT / "README.md").write_text("\n".join(text) + _against_demo_section())
+
+
+def _against_demo_section() -> str:
+    pictures = sorted(OUT.glob("*_vs_demo.png"))
+    if not pictures:
+        return ""
+    return "\n".join(["", "## Against the demonstration", "",
+                      "The demonstration (left) and the refined grasps of three hands on the demonstrated instance",
+                      "(`scripts/render_synthesis_docs.py --against-demo CATEGORY`).", "",
+                      *[f"![]({p.name})" for p in pictures], ""])
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--renders", action="store_true")
     ap.add_argument("--ablation", action="store_true")
+    ap.add_argument("--against-demo", metavar="CATEGORY")
     ap.add_argument("--instance", type=int, default=1)
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
@@ -120,6 +158,12 @@ def main() -> None:
         ablation(args.instance)
     if args.renders:
         renders(args.instance)
+    if args.against_demo:
+        against_demo(args.against_demo)
+        readme = OUT / "README.md"
+        text = readme.read_text()
+        text = text[:text.index("\n## Against the demonstration")] if "## Against the demonstration" in text else text
+        readme.write_text(text.rstrip("\n") + "\n" + _against_demo_section())
 
 
 if __name__ == "__main__":

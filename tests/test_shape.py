@@ -168,3 +168,83 @@ def test_train_and_eval_commands(tmp_path, blocks, tiny):
     r = subprocess.run(DEXFG + ["train", "shape", "--category", "example_blocks", "--out", str(existing)],
                        capture_output=True, text=True, env=env)
     assert r.returncode == 2 and "--force" in r.stderr
+
+
+def test_category_training_settings_are_merged_and_checked(blocks):
+    from dexfg_framework.shape.train import config_from_dict, train_config_for
+
+    spec = blocks.spec
+    try:
+        object.__setattr__(spec, "shape_training", {"w_warp": 1, "warp_prior": "identity",
+                                                    "samples": {"far_sigma": 0.02}})
+        cfg = train_config_for(blocks, steps=40, w_warp=None)
+        assert (cfg.w_warp, cfg.warp_prior, cfg.steps, cfg.samples.far_sigma) == (1.0, "identity", 40, 0.02)
+        assert train_config_for(blocks, w_warp=0.3).w_warp == 0.3  # the command line wins
+        object.__setattr__(spec, "shape_training", {"w_wrap": 1.0})
+        with pytest.raises(DexfgError, match=r"category\.yaml: shape_training\.w_wrap: unknown setting"):
+            train_config_for(blocks)
+    finally:
+        object.__setattr__(spec, "shape_training", {})
+    with pytest.raises(DexfgError, match=r"warp_prior: 'boxes' is not one of"):
+        config_from_dict({"warp_prior": "boxes"})
+    with pytest.raises(DexfgError, match=r"samples\.near_sigma: expected float, got 'small'"):
+        config_from_dict({"samples": {"near_sigma": "small"}})
+    with pytest.raises(DexfgError, match=r"steps: expected int, got 1\.5"):
+        config_from_dict({"steps": 1.5})
+
+
+def test_the_warp_prior_is_recorded_and_used_again_for_new_codes(blocks, tmp_path):
+    from dexfg_framework.shape.train import infer_code_for_mesh, trained_prior
+
+    cfg = replace(TINY, steps=20, warp_prior="identity", w_warp=0.7)
+    model = train_shape_model(blocks, tmp_path / "identity.safetensors", cfg)
+    again = ShapeModel.load(tmp_path / "identity.safetensors")
+    assert trained_prior(again) == (0.7, "identity")
+    # the identity prior pulls an inferred code's warp towards no motion harder than no prior does
+    obj = blocks.instance(1)
+    pts, _ = obj.sample_surface(500, 3)
+    x = torch.as_tensor(pts / model.scale, dtype=torch.float32)
+
+    def warp_motion(m):
+        c = infer_code_for_mesh(m, obj, steps=60)
+        with torch.no_grad():
+            return (m.warp(x, c.expand(len(x), -1)) - x).norm(dim=-1).mean().item()
+
+    strong = ShapeModel.load(tmp_path / "identity.safetensors")
+    strong.info["train_config"]["w_warp"] = 50.0
+    assert warp_motion(strong) < warp_motion(again)
+
+
+def test_train_command_refuses_bad_settings_clearly(blocks, tmp_path):
+    env = dict(os.environ, DEXFG_CATEGORY_PATH=str(BLOCKS))
+    for flag, said in ((["--set", "w_pair"], "expected NAME=VALUE"),
+                       (["--set", "samples.bogus=1"], "--set.samples.bogus: unknown setting"),
+                       (["--set", "lr=fast"], "--set.lr: expected float, got 'fast'")):
+        r = subprocess.run(DEXFG + ["train", "shape", "--category", "example_blocks", "--out",
+                                    str(tmp_path / "x.safetensors"), *flag], capture_output=True, text=True, env=env)
+        assert r.returncode == 2 and said in r.stderr and "Traceback" not in r.stderr, r.stderr
+        assert not (tmp_path / "x.safetensors").exists()
+
+
+def test_shipped_shape_models_were_made_with_their_category_settings():
+    """Each built-in category's weights record the training settings its category.yaml declares."""
+    from dataclasses import asdict
+
+    from dexfg_framework.shape.train import train_config_for
+
+    reg = get_registry(load_entrypoints=False)
+    checked = 0
+    for name, cat in reg.categories().items():
+        path = cat.weights_path("shape_model")
+        if path is None or cat.source != "builtin":
+            continue
+        made = ShapeModel.load(path).info
+        recorded, expected = made["train_config"], asdict(train_config_for(cat))
+        for key, value in expected.items():
+            if key == "checkpoint_every":
+                continue
+            got = recorded.get(key, value) if key != "warp_prior" else recorded.get(key, "box")
+            assert got == value, f"{name}: weights made with {key}={got!r}, category.yaml says {value!r}"
+        assert made["command"].startswith("dexfg train shape --category " + name), made["command"]
+        checked += 1
+    assert checked >= 10

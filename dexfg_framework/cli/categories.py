@@ -77,6 +77,7 @@ def cmd_show(args) -> int:
                                                    "final_sdf_l1", "made", "torch")})
         weights[kind] = entry
     info["weights"] = weights
+    info["shape_training"] = dict(cat.spec.shape_training)
     if args.render:
         from dexfg_framework.objects.render import render_object
 
@@ -99,6 +100,8 @@ def cmd_show(args) -> int:
         made = f": `{w.get('command')}`, seed {w.get('seed')}, {w.get('steps')} steps, {w.get('train_seconds')} s " \
                f"({w.get('threads')} threads, {w.get('made')})" if w.get("command") else ""
         print(f"  weights.{kind}: {w['file']}{made}")
+    if info["shape_training"]:
+        print(f"  shape_training: {info['shape_training']}")
     if args.render:
         print(f"  wrote {args.render}")
     return 0

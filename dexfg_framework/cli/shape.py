@@ -19,6 +19,12 @@ def add_parser(sub) -> None:
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--threads", type=int, default=None, help="torch CPU threads")
     s.add_argument("--checkpoint-every", type=int, default=None)
+    s.add_argument("--w-warp", type=float, default=None,
+                   help="weight of the point-wise warp regulariser (default: category.yaml shape_training, else 0.05)")
+    s.add_argument("--warp-prior", choices=["box", "identity"], default=None,
+                   help="what that regulariser pulls the warp towards (default: category.yaml, else box)")
+    s.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="any other training setting, e.g. w_pair=0.1 or samples.far_sigma=0.015 (repeatable)")
     s.add_argument("--no-resume", action="store_true", help="ignore an existing checkpoint and start again")
     s.add_argument("--force", action="store_true", help="overwrite an existing weights file")
     s.set_defaults(func=cmd_train_shape)
@@ -37,7 +43,7 @@ def cmd_train_shape(args) -> int:
 
     from dexfg_framework.cli.common import registry
     from dexfg_framework.errors import DexfgError
-    from dexfg_framework.shape.train import TrainConfig, train_shape_model
+    from dexfg_framework.shape.train import train_config_for, train_shape_model
 
     if args.threads:
         torch.set_num_threads(args.threads)
@@ -48,9 +54,8 @@ def cmd_train_shape(args) -> int:
         raise DexfgError(f"--out {out}: name the weights file *.safetensors")
     if out.exists() and not args.force:
         raise DexfgError(f"{out} exists; pass --force to train again and overwrite it")
-    kw = {k: v for k, v in (("steps", args.steps), ("seed", args.seed),
-                            ("checkpoint_every", args.checkpoint_every)) if v is not None}
-    cfg = TrainConfig(**kw)
+    cfg = train_config_for(cat, steps=args.steps, seed=args.seed, checkpoint_every=args.checkpoint_every,
+                           w_warp=args.w_warp, warp_prior=args.warp_prior, **_settings(args.set))
     t0 = time.perf_counter()
     last = [0.0]
 
@@ -71,6 +76,25 @@ def cmd_train_shape(args) -> int:
         print(f"to use it, add to {cat.folder / 'category.yaml'}:  weights: {{shape_model: "
               f"{out.relative_to(cat.folder) if out.is_relative_to(cat.folder) else out}}}")
     return 0
+
+
+def _settings(pairs: list[str]) -> dict:
+    """``--set NAME=VALUE`` pairs -> a nested mapping (``samples.far_sigma=0.01`` -> {samples: {...}})."""
+    import yaml
+
+    from dexfg_framework.errors import DexfgError
+
+    out: dict = {}
+    for pair in pairs:
+        name, sep, value = pair.partition("=")
+        if not sep or not name:
+            raise DexfgError(f"--set {pair!r}: expected NAME=VALUE, e.g. w_pair=0.1")
+        *parents, leaf = name.split(".")
+        node = out
+        for part in parents:
+            node = node.setdefault(part, {})
+        node[leaf] = yaml.safe_load(value)
+    return out
 
 
 def cmd_eval(args) -> int:

@@ -18,6 +18,11 @@ their rims along their walls); and the last term makes the learned template the 
 template instance (instance 0, on which the demonstrations are made), so contact carried
 through template space starts undistorted.
 
+``warp_prior`` chooses B_i: ``box`` (above) or ``identity`` (DIT's own prior), and ``w_warp`` its
+weight; both are per-category settings (``shape_training`` in category.yaml): a strong box prior
+suits categories whose parts scale with the whole (flashlights), a weak one categories where a
+part's length moves the box (a camera's lens).
+
 Checkpoints are written every ``checkpoint_every`` steps (atomically); a run started again with
 the same configuration resumes from the last one. Batches are drawn from a generator seeded by
 (seed, step), so a resumed run makes exactly the batches an uninterrupted run makes.
@@ -54,10 +59,63 @@ class TrainConfig:
     pair_points: int = 256  # per instance and step
     w_code: float = 1e-3
     w_ident: float = 1.0
+    warp_prior: str = "box"  # "box" or "identity": what the point-wise warp regulariser pulls towards
     checkpoint_every: int = 250
     seed: int = 0
     model: ShapeModelConfig = field(default_factory=ShapeModelConfig)
     samples: SampleConfig = field(default_factory=SampleConfig)
+
+
+WARP_PRIORS = ("box", "identity")
+
+
+def train_config_for(category, **overrides) -> TrainConfig:
+    """The category's training settings: TrainConfig defaults, then category.yaml's
+    ``shape_training``, then ``overrides`` (values that are None are ignored).
+
+    Unknown names and values of the wrong kind are refused naming category.yaml and the field.
+    """
+    where = f"{category.folder / 'category.yaml'}: shape_training"
+    given = {k: v for k, v in overrides.items() if v is not None}
+    config_from_dict(given, "command line: --set")  # a bad name or value is refused naming where it came from
+    settings = {**dict(category.spec.shape_training)}
+    for key, value in given.items():
+        if isinstance(value, dict) and isinstance(settings.get(key), dict):
+            value = {**settings[key], **value}  # nested settings (samples, model) merge
+        settings[key] = value
+    return config_from_dict(settings, where)
+
+
+def config_from_dict(settings: dict, where: str = "shape_training") -> TrainConfig:
+    """A TrainConfig from a flat mapping (``samples`` and ``model`` may be nested mappings)."""
+    from dataclasses import fields
+
+    def build(cls, values: dict, prefix: str):
+        known = {f.name: f for f in fields(cls)}
+        kw = {}
+        for key, value in values.items():
+            if key not in known:
+                raise DexfgError(f"{where}.{prefix}{key}: unknown setting (known: {', '.join(sorted(known))})")
+            default = getattr(cls(), key)
+            if key in ("samples", "model"):
+                if not isinstance(value, dict):
+                    raise DexfgError(f"{where}.{prefix}{key}: expected a mapping, got {value!r}")
+                kw[key] = build(type(default), value, f"{prefix}{key}.")
+                continue
+            ok = (isinstance(value, str) if isinstance(default, str) else
+                  isinstance(value, int) and not isinstance(value, bool) if isinstance(default, int) else
+                  isinstance(value, (int, float)) and not isinstance(value, bool))
+            if not ok or (isinstance(value, float) and not np.isfinite(value)):
+                raise DexfgError(f"{where}.{prefix}{key}: expected {type(default).__name__}, got {value!r}")
+            kw[key] = float(value) if isinstance(default, float) else value
+        return cls(**kw)
+
+    cfg = build(TrainConfig, settings, "")
+    if cfg.warp_prior not in WARP_PRIORS:
+        raise DexfgError(f"{where}.warp_prior: {cfg.warp_prior!r} is not one of {', '.join(WARP_PRIORS)}")
+    if cfg.steps < 1 or cfg.instances_per_step < 1 or cfg.points_per_instance < 1:
+        raise DexfgError(f"{where}: steps, instances_per_step and points_per_instance must be positive")
+    return cfg
 
 
 def _config_hash(cfg: TrainConfig, instances: list[str], scale: float) -> str:
@@ -86,7 +144,7 @@ def shape_losses(model: ShapeModel, x: torch.Tensor, sdf: torch.Tensor, rows: to
     on = sdf == 0  # samples exactly on the surface: the warped surface must lie on the template's
     terms["surface"] = pred[on].abs().mean() if on.any() else pred.new_zeros(())
     near = (sdf.abs() < delta).reshape(-1)
-    prior = x if boxes is None else box_align(x, boxes[rows], boxes[0])
+    prior = x if boxes is None or cfg.warp_prior == "identity" else box_align(x, boxes[rows], boxes[0])
     disp = (u - prior.reshape(-1, 3)).pow(2).sum(-1)
     terms["warp"] = disp[near].mean() if near.any() else disp.mean()
     # point pairs: a near-surface point and a neighbour 1-3 % of the size away
@@ -213,18 +271,19 @@ def _save_checkpoint(path: Path, model, opt, sched, step: int, elapsed: float, h
 def infer_code(model: ShapeModel, points_n: torch.Tensor, sdf_n: torch.Tensor, steps: int = 400,
                batch: int = 4096, lr: float = 5e-3, w_code: float = 1e-3, seed: int = 0,
                box: torch.Tensor | None = None, template_box: torch.Tensor | None = None,
-               w_warp: float = TrainConfig.w_warp) -> torch.Tensor:
+               w_warp: float = TrainConfig.w_warp, warp_prior: str = "box") -> torch.Tensor:
     """A latent code for a new shape from (N, 3) normalised samples and their (N,) normalised SDF.
 
-    The network stays fixed; the code starts at the mean of the training codes. Given the shape's
-    normalised bounding box ``box`` (2, 3) and the template instance's ``template_box``, the warp
-    prior of training (towards the box alignment) is applied here too, so an unseen shape is
-    warped the way training shapes were.
+    The network stays fixed; the code starts at the mean of the training codes. The warp prior
+    of training is applied here too (``warp_prior`` "box": towards laying the shape's normalised
+    bounding box ``box`` (2, 3) onto the template instance's ``template_box``, needs both;
+    "identity": towards no warp), so an unseen shape is warped the way training shapes were.
     """
     gen = torch.Generator().manual_seed(seed)
     code = model.codes.detach().mean(0).clone().requires_grad_()
     opt = torch.optim.Adam([code], lr=lr)
     delta = model.cfg.clamp
+    use_prior = warp_prior == "identity" or (box is not None and template_box is not None)
     for p in model.parameters():
         p.requires_grad_(False)
     try:
@@ -235,9 +294,9 @@ def infer_code(model: ShapeModel, points_n: torch.Tensor, sdf_n: torch.Tensor, s
             u = model.warp(x, c)
             pred = model.template(u)
             loss = (clamp(pred, delta) - clamp(sdf_n[idx], delta)).abs().mean() + w_code * code.pow(2).sum()
-            if box is not None and template_box is not None:
+            if use_prior:
                 near = sdf_n[idx].abs() < delta
-                prior = box_align(x[None], box[None], template_box)[0]
+                prior = x if warp_prior == "identity" else box_align(x[None], box[None], template_box)[0]
                 loss = loss + w_warp * (u[near] - prior[near]).pow(2).sum(-1).mean()
             opt.zero_grad()
             loss.backward()
@@ -248,11 +307,18 @@ def infer_code(model: ShapeModel, points_n: torch.Tensor, sdf_n: torch.Tensor, s
     return code.detach()
 
 
+def trained_prior(model: ShapeModel) -> tuple[float, str]:
+    """(w_warp, warp_prior) the model was trained with (recorded in its file), else the defaults."""
+    tc = model.info.get("train_config") or {}
+    return float(tc.get("w_warp", TrainConfig.w_warp)), str(tc.get("warp_prior", "box"))
+
+
 def infer_code_for_mesh(model: ShapeModel, obj, steps: int = 400, seed: int = 0,
                         template_bounds=None) -> torch.Tensor:
     """A latent code for an ObjectMesh (in the category's canonical frame) not seen in training.
 
-    ``template_bounds`` (2, 3): the template instance's bounding box in metres, for the warp prior.
+    ``template_bounds`` (2, 3): the template instance's bounding box in metres, for a box prior.
+    The warp prior and its weight are the ones the model was trained with.
     """
     cfg = SampleConfig(n_points=20_000)
     pts, sdf = sdf_samples(obj, model.scale, cfg, seed=seed)
@@ -260,5 +326,6 @@ def infer_code_for_mesh(model: ShapeModel, obj, steps: int = 400, seed: int = 0,
     if template_bounds is not None:
         box = torch.as_tensor(obj.mesh.bounds / model.scale, dtype=torch.float32)
         tbox = torch.as_tensor(np.asarray(template_bounds) / model.scale, dtype=torch.float32)
+    w_warp, prior = trained_prior(model)
     return infer_code(model, torch.as_tensor(pts), torch.as_tensor(sdf), steps=steps, seed=seed, box=box,
-                      template_box=tbox)
+                      template_box=tbox, w_warp=w_warp, warp_prior=prior)

@@ -7,7 +7,7 @@ functional regions. Instance 0 is the template that carries the demonstrations.
 from __future__ import annotations
 
 import math
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import Field, field_validator, model_validator
 
@@ -89,6 +89,8 @@ class CategorySpec(StrictModel):
     regions: list[str] = Field(min_length=1, description="functional region names every instance has")
     demos: list[str] = Field([], description="demonstration files relative to the folder")
     weights: dict[str, str | None] = Field({}, description="trained model files by kind, e.g. shape_model")
+    shape_training: dict[str, Any] = Field({}, description="TrainConfig settings of this category's shape model "
+                                                           "(e.g. w_warp, warp_prior), over the defaults")
     source: str = ""
 
     @model_validator(mode="after")
