@@ -169,3 +169,15 @@ def test_pip_installed_example_category_is_discovered(tmp_path):
     rows = {r["name"]: r for r in __import__("json").loads(out.stdout)}
     assert rows["example_blocks"]["source"] == "example_category"
     assert rows["example_blocks"]["instances"] == 3
+
+
+def test_category_check_reports_bad_shape_training(tmp_path):
+    import shutil
+
+    folder = tmp_path / "blocks"
+    shutil.copytree(BLOCKS, folder)
+    spec = folder / "category.yaml"
+    spec.write_text(spec.read_text() + "shape_training: {w_warp: 1.0, warp_prior: sideways}\n")
+    r = subprocess.run(DEXFG + ["categories", "check", str(folder)], capture_output=True, text=True)
+    assert r.returncode == 1 and "shape_training.warp_prior: 'sideways' is not one of box, identity" in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr

@@ -44,4 +44,11 @@ def check_category(folder: Path | str) -> list[str]:
             load_demo(d, reg, category=cat)  # the folder need not be installed
         except DexfgError as e:
             problems.append(str(e))
+    if cat.spec.shape_training:
+        from dexfg_framework.shape.train import train_config_for
+
+        try:
+            train_config_for(cat)
+        except DexfgError as e:
+            problems.append(str(e))
     return problems
