@@ -20,7 +20,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import torch
 
-from dexfg_framework.sim.refine import _palm_pose, reset_hand
+from dexfg_framework.sim.refine import _palm_pose, _set_palm, reset_hand
 
 
 @dataclass(frozen=True)
@@ -103,8 +103,6 @@ def simulate_success(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: SimP
     ``max_drift_cm``, ``max_tilt_deg`` and ``lifted_cm``.
     """
     import mujoco
-
-    from dexfg_framework.sim.refine import _set_palm
 
     table_z = float(obj.mesh.bounds[0, 2]) - 1e-4
     m, idx = build(model, obj, cfg, table_z)

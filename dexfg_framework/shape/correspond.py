@@ -60,11 +60,12 @@ class Correspondence:
 
     def _inferred_code(self, obj) -> torch.Tensor:
         """Infer ``obj``'s code (deterministic under the seed), memoised on disk by the network's
-        weights, the mesh, the steps, the seed and the template bounds (DEXFG_CACHE/codes)."""
+        weights and trained warp prior, the mesh, the steps, the seed and the template bounds
+        (DEXFG_CACHE/codes)."""
         import hashlib
 
         from dexfg_framework.objects.mesh import cache_dir
-        from dexfg_framework.shape.train import infer_code_for_mesh
+        from dexfg_framework.shape.train import infer_code_for_mesh, trained_prior
 
         h = hashlib.sha256()
         for t in self.model.state_dict().values():
@@ -72,7 +73,9 @@ class Correspondence:
         h.update(np.ascontiguousarray(obj.mesh.vertices, dtype=np.float64).tobytes())
         h.update(np.ascontiguousarray(obj.mesh.faces, dtype=np.int64).tobytes())
         bounds = None if self.template_bounds is None else np.asarray(self.template_bounds, np.float64)
-        h.update(f"{self.infer_steps},{self.seed},{None if bounds is None else bounds.tolist()},v1".encode())
+        # the warp prior is read from the file's metadata, not its tensors
+        h.update(f"{self.infer_steps},{self.seed},{None if bounds is None else bounds.tolist()},"
+                 f"{trained_prior(self.model)},v1".encode())
         path = cache_dir() / "codes" / f"{h.hexdigest()[:32]}.npy"
         if path.is_file():
             try:

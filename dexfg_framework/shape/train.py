@@ -91,21 +91,27 @@ def config_from_dict(settings: dict, where: str = "shape_training") -> TrainConf
     from dataclasses import fields
 
     def build(cls, values: dict, prefix: str):
-        known = {f.name: f for f in fields(cls)}
+        defaults = cls()
+        known = sorted(f.name for f in fields(cls))
         kw = {}
         for key, value in values.items():
             if key not in known:
-                raise DexfgError(f"{where}.{prefix}{key}: unknown setting (known: {', '.join(sorted(known))})")
-            default = getattr(cls(), key)
+                raise DexfgError(f"{where}.{prefix}{key}: unknown setting (known: {', '.join(known)})")
+            default = getattr(defaults, key)
             if key in ("samples", "model"):
                 if not isinstance(value, dict):
                     raise DexfgError(f"{where}.{prefix}{key}: expected a mapping, got {value!r}")
                 kw[key] = build(type(default), value, f"{prefix}{key}.")
                 continue
-            ok = (isinstance(value, str) if isinstance(default, str) else
-                  isinstance(value, int) and not isinstance(value, bool) if isinstance(default, int) else
-                  isinstance(value, (int, float)) and not isinstance(value, bool))
-            if not ok or (isinstance(value, float) and not np.isfinite(value)):
+            if isinstance(default, str):
+                ok = isinstance(value, str)
+            elif isinstance(value, bool):
+                ok = False
+            elif isinstance(default, int):
+                ok = isinstance(value, int)
+            else:  # float: ints are taken too
+                ok = isinstance(value, (int, float)) and bool(np.isfinite(value))
+            if not ok:
                 raise DexfgError(f"{where}.{prefix}{key}: expected {type(default).__name__}, got {value!r}")
             kw[key] = float(value) if isinstance(default, float) else value
         return cls(**kw)
