@@ -1,6 +1,6 @@
 """Benchmark: the category shape model. Training step time (and the whole-run time recorded in
-each shipped weights file), code inference for an unseen instance, and diffusing one
-demonstration's contact maps to one instance.
+each shipped weights file), the registration warp prior of one instance, code inference for
+an unseen instance, and diffusing one demonstration's contact maps to one instance.
 
     python benchmarks/bench_shape.py [--category mug] [--steps 30] [--runs 5]
 
@@ -12,7 +12,6 @@ import argparse
 import statistics
 import time
 
-import numpy as np
 import torch
 
 from dexfg_framework.contact.demo import load_demo
@@ -20,7 +19,9 @@ from dexfg_framework.contact.extract import extract_contact
 from dexfg_framework.registry import get_registry
 from dexfg_framework.shape.correspond import Correspondence, diffuse_contact
 from dexfg_framework.shape.model import ShapeModel
-from dexfg_framework.shape.train import shape_losses, train_config_for, training_data
+from dexfg_framework.shape.register import register
+from dexfg_framework.shape.train import (infer_code_for_mesh, shape_losses, train_config_for, training_data,
+                                         warp_prior_targets)
 
 
 def _median(f, runs: int) -> float:
@@ -49,8 +50,10 @@ def main() -> None:
     model = ShapeModel(cfg.model, len(objs), scale).to(args.device)
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
     X, S = torch.as_tensor(pts, device=args.device), torch.as_tensor(sdf, device=args.device)
-    boxes = torch.as_tensor(np.stack([o.mesh.bounds for o in objs]) / scale, dtype=torch.float32,
-                            device=args.device)
+    t = time.perf_counter()
+    B = torch.as_tensor(warp_prior_targets(objs, pts, scale, cfg, objs[0]), device=args.device)
+    print(f"  warp prior ({cfg.warp_prior}) for {len(objs)} training shapes: {time.perf_counter() - t:.1f} s "
+          "(registrations are read from DEXFG_CACHE when made before)")
     gen = torch.Generator().manual_seed(0)
 
     def step():
@@ -58,7 +61,7 @@ def main() -> None:
         cols = torch.randint(0, X.shape[1], (len(rows), cfg.points_per_instance), generator=gen)
         r, c = rows.to(args.device), cols.to(args.device)
         opt.zero_grad()
-        terms = shape_losses(model, X[r[:, None], c], S[r[:, None], c], r, cfg, gen, boxes)
+        terms = shape_losses(model, X[r[:, None], c], S[r[:, None], c], r, cfg, gen, B[r[:, None], c])
         terms["total"].backward()
         opt.step()
         if args.device != "cpu":
@@ -85,12 +88,17 @@ def main() -> None:
     maps = extract_contact(demo.object, demo.hand)
     dst = cat.instance(cat.test_indices[0])
 
-    def infer():
-        Correspondence(shipped).code(dst)
-
-    t_infer = _median(infer, max(1, args.runs // 2))
-    print(f"  code inference for unseen {dst.name} (400 steps): median {t_infer:.2f} s")
-    corr = Correspondence(shipped)
+    template = cat.instance(0)
+    reg_cfg = train_config_for(cat).registration
+    t_reg = _median(lambda: register(dst, template, reg_cfg), max(1, args.runs // 2))
+    print(f"  registration of {dst.name} onto the template ({reg_cfg.steps} steps, {reg_cfg.n_points} points; "
+          f"the warp prior 'registration' needs one per new shape): median {t_reg:.2f} s")
+    # not through Correspondence.code, which reads codes inferred before from DEXFG_CACHE
+    t_infer = _median(lambda: infer_code_for_mesh(shipped, dst, steps=400, template=template),
+                      max(1, args.runs // 2))
+    print(f"  code inference for unseen {dst.name} (400 steps, {train_config_for(cat).warp_prior} prior; "
+          f"a registration prior read from the cache): median {t_infer:.2f} s")
+    corr = Correspondence(shipped, template=template)
     corr.code(dst)
     train_dst = cat.instance(cat.train_indices[1])
     t_diffuse = _median(lambda: diffuse_contact(maps, demo.object, train_dst, corr), args.runs)

@@ -21,6 +21,7 @@ from dexfg_framework.objects.mesh import object_from_file
 from dexfg_framework.registry import get_registry
 from dexfg_framework.shape.correspond import Correspondence, diffuse_contact
 from dexfg_framework.shape.evaluate import evaluate_keypoints
+from dexfg_framework.shape.model import ShapeModel
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "correspondence"
@@ -37,29 +38,34 @@ def pck(reg) -> None:
         if cat.weights_path("shape_model") is None:
             continue
         cached = OUT / "pck" / f"{name}.json"  # written by `dexfg correspond eval --json` (reused if newer)
-        if cached.is_file() and cached.stat().st_mtime > cat.weights_path("shape_model").stat().st_mtime:
-            res = json.loads(cached.read_text())
-        else:
+        res = json.loads(cached.read_text()) if cached.is_file() else {}
+        if "registration_baseline" not in res or cached.stat().st_mtime < cat.weights_path("shape_model").stat().st_mtime:
             res = evaluate_keypoints(cat, Correspondence.for_category(cat))
             cached.parent.mkdir(parents=True, exist_ok=True)
             cached.write_text(json.dumps(res, indent=1))
         results[name] = res
-        b = res["baseline"]
-        rows.append(f"| {name} | {res['n_keypoints']} | {res['pck_0.01']:.3f} | {res['pck_0.02']:.3f} | "
-                    f"{b['pck_0.01']:.3f} | {b['pck_0.02']:.3f} |")
+        b, r = res["baseline"], res["registration_baseline"]
+        prior = ShapeModel.load(cat.weights_path("shape_model")).info.get("train_config", {}).get("warp_prior", "box")
+        rows.append(f"| {name} | {res['n_keypoints']} | {prior} | {res['pck_0.01']:.3f} | {res['pck_0.02']:.3f} | "
+                    f"{b['pck_0.01']:.3f} | {b['pck_0.02']:.3f} | {r['pck_0.01']:.3f} | {r['pck_0.02']:.3f} |")
         print(rows[-1], flush=True)
     n = [r for r in results.values()]
-    mean = lambda key, base=False: sum((r["baseline"] if base else r)[key] for r in n) / max(len(n), 1)  # noqa: E731
-    rows.append(f"| **mean** | | **{mean('pck_0.01'):.3f}** | **{mean('pck_0.02'):.3f}** | "
-                f"{mean('pck_0.01', True):.3f} | {mean('pck_0.02', True):.3f} |")
+    mean = lambda key, part=None: sum((r[part] if part else r)[key] for r in n) / max(len(n), 1)  # noqa: E731
+    rows.append(f"| **mean** | | | **{mean('pck_0.01'):.3f}** | **{mean('pck_0.02'):.3f}** | "
+                f"{mean('pck_0.01', 'baseline'):.3f} | {mean('pck_0.02', 'baseline'):.3f} | "
+                f"{mean('pck_0.01', 'registration_baseline'):.3f} | {mean('pck_0.02', 'registration_baseline'):.3f} |")
     text = ["# Dense correspondence: keypoint transfer (PCK)", "",
             "Keypoints of each category's template instance carried to its four held-out test instances",
             "(codes inferred from the test meshes with the network fixed), `dexfg correspond eval` on the",
             "shipped shape models. PCK@t: fraction of keypoints within t x the test instance's bounding-box",
-            "diagonal. Baseline: lay the template's bounding box onto the test instance's, take the nearest",
-            "surface point. The paper reports over 0.34 / 0.64 on its four categories.", "",
-            "| category | keypoints | PCK@0.01 | PCK@0.02 | baseline @0.01 | baseline @0.02 |",
-            "|---|---|---|---|---|---|", *rows, "", "Per-keypoint and per-instance errors: `pck/<category>.json`.", "",
+            "diagonal. Baselines on the same keypoints: *box*, lay the template's bounding box onto the test",
+            "instance's and take the nearest surface point; *registration alone*, the label-free non-rigid",
+            "registration of the test instance onto the template instance (`shape/register.py`) without the",
+            "shape model. *prior*: the warp prior the category's model was trained with (`box`: pulled towards",
+            "each instance's box alignment; `registration`: towards that registration). The paper reports",
+            "over 0.34 / 0.64 on its four categories.", "",
+            "| category | keypoints | prior | PCK@0.01 | PCK@0.02 | box @0.01 | box @0.02 | registration alone @0.01 | @0.02 |",
+            "|---|---|---|---|---|---|---|---|---|", *rows, "", "Per-keypoint and per-instance errors: `pck/<category>.json`.", "",
             *_sweep_section()]
     readme = OUT / "README.md"
     old = readme.read_text() if readme.exists() else ""

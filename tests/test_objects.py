@@ -179,5 +179,5 @@ def test_category_check_reports_bad_shape_training(tmp_path):
     spec = folder / "category.yaml"
     spec.write_text(spec.read_text() + "shape_training: {w_warp: 1.0, warp_prior: sideways}\n")
     r = subprocess.run(DEXFG + ["categories", "check", str(folder)], capture_output=True, text=True)
-    assert r.returncode == 1 and "shape_training.warp_prior: 'sideways' is not one of box, identity" in r.stderr, r.stderr
+    assert r.returncode == 1 and "shape_training.warp_prior: 'sideways' is not one of box, identity, registration" in r.stderr, r.stderr
     assert "Traceback" not in r.stderr

@@ -1,6 +1,7 @@
 """The category shape model: a tiny training run, its files, correspondence and contact diffusion."""
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -243,8 +244,85 @@ def test_shipped_shape_models_were_made_with_their_category_settings():
         for key, value in expected.items():
             if key == "checkpoint_every":
                 continue
+            value = json.loads(json.dumps(value))  # as recorded: tuples become lists
             got = recorded.get(key, value) if key != "warp_prior" else recorded.get(key, "box")
             assert got == value, f"{name}: weights made with {key}={got!r}, category.yaml says {value!r}"
         assert made["command"].startswith("dexfg train shape --category " + name), made["command"]
         checked += 1
     assert checked >= 10
+
+
+# ---------------------------------------------------------------------- registration warp prior
+SMALL_REGISTRATION = {"n_points": 600, "steps": 80, "controls": 64}
+
+
+def test_registration_follows_a_part_that_box_alignment_misses():
+    """A long-clipped pen registered onto the template pen: the clip's free end lands on the
+    template's clip end (to 5 mm; box alignment leaves it over 10 mm off), with no fold in the field."""
+    from dexfg_framework.shape.register import register
+
+    pen = get_registry(load_entrypoints=False).category("pen")
+    tmpl, other = pen.instance(0), pen.instance(19)
+    field = register(other, tmpl)
+    x = torch.as_tensor(np.stack([other.keypoints[k] for k in ("clip_top", "tip", "cap_end_center")]),
+                        dtype=torch.float32)
+    want = np.stack([tmpl.keypoints[k] for k in ("clip_top", "tip", "cap_end_center")])
+    with torch.no_grad():
+        got, boxed = field(x).numpy(), field.box(x).numpy()
+    err, box_err = np.linalg.norm(got - want, axis=1), np.linalg.norm(boxed - want, axis=1)
+    assert err[0] < 0.005 and box_err[0] > 0.01, (err, box_err)
+    assert err[1:].max() < 0.002, err
+    assert field.chamfer < 0.0015, field.chamfer
+    # no fold: the field's Jacobian keeps a positive determinant over the surface
+    pts, _ = other.sample_surface(500, 4)
+    p = torch.as_tensor(pts, dtype=torch.float64)
+    jac = torch.func.vmap(torch.func.jacrev(lambda q: field(q[None])[0]))(p)
+    assert torch.linalg.det(jac).min() > 0.05
+    assert field(p).dtype == torch.float64  # dtype (and device) follow the input
+
+
+def test_registration_of_a_shape_onto_itself_is_close_to_identity_and_cached(blocks):
+    from dexfg_framework.shape.register import RegistrationConfig, registration_to
+
+    obj = blocks.instance(1)
+    cfg = RegistrationConfig(**SMALL_REGISTRATION)
+    field = registration_to(obj, obj, cfg)
+    pts, _ = obj.sample_surface(400, 9)
+    x = torch.as_tensor(pts, dtype=torch.float32)
+    with torch.no_grad():
+        moved = np.linalg.norm(field(x).numpy() - pts, axis=1)
+    # 600 samples lie about 4 mm apart on this 10 cm block: the fit may slide points a little along flat faces
+    assert np.median(moved) < 0.02 * obj.diagonal, np.median(moved)
+    again = registration_to(obj, obj, cfg)  # read back from DEXFG_CACHE/registrations
+    assert np.array_equal(again.weights, field.weights)
+
+
+def test_training_with_the_registration_prior_records_it_and_reuses_it_for_new_codes(blocks, tmp_path):
+    from dexfg_framework.shape.register import RegistrationConfig
+    from dexfg_framework.shape.train import config_from_dict, infer_code_for_mesh, instance_prior, trained_config
+
+    cfg = config_from_dict({"steps": 20, "warp_prior": "registration", "w_warp": 0.5,
+                            "registration": {**SMALL_REGISTRATION, "widths": [0.3, 0.1]}})
+    assert cfg.registration == RegistrationConfig(**SMALL_REGISTRATION, widths=(0.3, 0.1))
+    cfg = replace(TINY, steps=20, warp_prior=cfg.warp_prior, w_warp=cfg.w_warp, registration=cfg.registration)
+    model = train_shape_model(blocks, tmp_path / "reg.safetensors", cfg)
+    again = ShapeModel.load(tmp_path / "reg.safetensors")
+    made = trained_config(again)
+    assert (made.warp_prior, made.w_warp, made.registration) == ("registration", 0.5, cfg.registration)
+    # an inferred code's warp is pulled towards the registration, harder with a heavier prior
+    tmpl, obj = blocks.instance(0), blocks.instance(1)
+    pts, _ = obj.sample_surface(500, 3)
+    x = pts / model.scale
+    target = instance_prior(obj, x, model.scale, "registration", tmpl, cfg.registration, cfg.seed)
+
+    def distance_to_prior(m):
+        c = infer_code_for_mesh(m, obj, steps=60, template=tmpl)
+        with torch.no_grad():
+            u = m.warp(torch.as_tensor(x, dtype=torch.float32), c.expand(len(x), -1)).numpy()
+        return np.linalg.norm(u - target, axis=1).mean()
+
+    strong = ShapeModel.load(tmp_path / "reg.safetensors")
+    strong.info["train_config"]["w_warp"] = 50.0
+    assert distance_to_prior(strong) < distance_to_prior(again)
+    with pytest.raises(DexfgError, match=r"registration\.widths: expected a list of numbers, got 'wide'"):
+        config_from_dict({"registration": {"widths": "wide"}})

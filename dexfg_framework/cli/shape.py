@@ -21,8 +21,9 @@ def add_parser(sub) -> None:
     s.add_argument("--checkpoint-every", type=int, default=None)
     s.add_argument("--w-warp", type=float, default=None,
                    help="weight of the point-wise warp regulariser (default: category.yaml shape_training, else 0.05)")
-    s.add_argument("--warp-prior", choices=["box", "identity"], default=None,
-                   help="what that regulariser pulls the warp towards (default: category.yaml, else box)")
+    s.add_argument("--warp-prior", choices=["box", "identity", "registration"], default=None,
+                   help="what that regulariser pulls the warp towards: box alignment, no warp, or a non-rigid "
+                        "registration onto the template instance (default: category.yaml, else box)")
     s.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="any other training setting, e.g. w_pair=0.1 or samples.far_sigma=0.015 (repeatable)")
     s.add_argument("--no-resume", action="store_true", help="ignore an existing checkpoint and start again")
@@ -104,7 +105,7 @@ def cmd_eval(args) -> int:
     from dexfg_framework.shape.model import ShapeModel
 
     cat = registry("categories").category(args.category)
-    corr = (Correspondence(ShapeModel.load(args.weights), template_bounds=cat.instance(0).mesh.bounds.copy())
+    corr = (Correspondence(ShapeModel.load(args.weights), template=cat.instance(0))
             if args.weights else Correspondence.for_category(cat))
     res = evaluate_keypoints(cat, corr)
     if args.json:
@@ -116,6 +117,8 @@ def cmd_eval(args) -> int:
     print(f"  {'method':<28}{'PCK@0.01':>10}{'PCK@0.02':>10}")
     print(f"  {'template correspondence':<28}{res['pck_0.01']:>10.3f}{res['pck_0.02']:>10.3f}")
     print(f"  {'bounding-box baseline':<28}{b['pck_0.01']:>10.3f}{b['pck_0.02']:>10.3f}")
+    rb = res["registration_baseline"]
+    print(f"  {'registration alone':<28}{rb['pck_0.01']:>10.3f}{rb['pck_0.02']:>10.3f}")
     for k, v in res["per_keypoint"].items():
         print(f"  {k:<28}mean error {v:.4f} of the diagonal")
     return 0

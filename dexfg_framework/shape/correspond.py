@@ -28,10 +28,10 @@ class Correspondence:
     """
 
     def __init__(self, model: ShapeModel, n_candidates: int = 30_000, infer_steps: int = 400, seed: int = 0,
-                 template_bounds=None):
+                 template=None):
         self.model = model.eval()
-        # the template instance's bounding box (metres): the warp prior when inferring new codes
-        self.template_bounds = template_bounds
+        # the template instance (an ObjectMesh): box and registration warp priors lay new shapes onto it
+        self.template = template
         self.n_candidates = n_candidates
         self.infer_steps = infer_steps
         self.seed = seed
@@ -44,7 +44,7 @@ class Correspondence:
         if path is None:
             raise DexfgError(f"category {category.name!r} has no shape model (category.yaml weights.shape_model); "
                              f"train one with `dexfg train shape --category {category.name}`")
-        kw.setdefault("template_bounds", category.instance(0).mesh.bounds.copy())
+        kw.setdefault("template", category.instance(0))
         return cls(ShapeModel.load(path), **kw)
 
     def code(self, obj) -> torch.Tensor:
@@ -60,22 +60,21 @@ class Correspondence:
 
     def _inferred_code(self, obj) -> torch.Tensor:
         """Infer ``obj``'s code (deterministic under the seed), memoised on disk by the network's
-        weights and trained warp prior, the mesh, the steps, the seed and the template bounds
+        weights and training settings, the mesh, the steps, the seed and the template instance
         (DEXFG_CACHE/codes)."""
         import hashlib
 
         from dexfg_framework.objects.mesh import cache_dir
-        from dexfg_framework.shape.train import infer_code_for_mesh, trained_prior
+        from dexfg_framework.shape.train import infer_code_for_mesh, trained_config
 
         h = hashlib.sha256()
         for t in self.model.state_dict().values():
             h.update(t.detach().cpu().contiguous().numpy().tobytes())
-        h.update(np.ascontiguousarray(obj.mesh.vertices, dtype=np.float64).tobytes())
-        h.update(np.ascontiguousarray(obj.mesh.faces, dtype=np.int64).tobytes())
-        bounds = None if self.template_bounds is None else np.asarray(self.template_bounds, np.float64)
-        # the warp prior is read from the file's metadata, not its tensors
-        h.update(f"{self.infer_steps},{self.seed},{None if bounds is None else bounds.tolist()},"
-                 f"{trained_prior(self.model)},v1".encode())
+        for mesh in [obj.mesh] + ([self.template.mesh] if self.template is not None else []):
+            h.update(np.ascontiguousarray(mesh.vertices, dtype=np.float64).tobytes())
+            h.update(np.ascontiguousarray(mesh.faces, dtype=np.int64).tobytes())
+        # the warp prior's settings are read from the file's metadata, not its tensors
+        h.update(f"{self.infer_steps},{self.seed},{self.template is not None},{trained_config(self.model)},v2".encode())
         path = cache_dir() / "codes" / f"{h.hexdigest()[:32]}.npy"
         if path.is_file():
             try:
@@ -83,7 +82,7 @@ class Correspondence:
             except (OSError, ValueError):
                 pass
         c = infer_code_for_mesh(self.model, obj, steps=self.infer_steps, seed=self.seed,
-                                template_bounds=self.template_bounds).detach()
+                                template=self.template).detach()
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(path.name + f".{os.getpid()}.tmp.npy")
         np.save(tmp, c.numpy())

@@ -3,8 +3,11 @@
 Every named keypoint of the template instance is carried to each held-out test instance and
 compared with that instance's own keypoint (known exactly from the generator's parameters).
 PCK@t is the fraction of keypoints closer than ``t`` times the test instance's bounding-box
-diagonal. The baseline maps a keypoint by aligning the two bounding boxes (per-axis scale and
-offset) and taking the nearest surface point of the test instance.
+diagonal. Two baselines on the same keypoints: ``baseline`` aligns the two bounding boxes
+(per-axis scale and offset) and takes the nearest surface point of the test instance;
+``registration_baseline`` registers the test instance onto the template instance without the
+shape model (:mod:`dexfg_framework.shape.register`, the settings the model's registration
+prior uses) and takes the test-instance surface point that lands nearest the keypoint.
 """
 from __future__ import annotations
 
@@ -26,6 +29,20 @@ def bbox_transfer(src, points: np.ndarray, dst, n_candidates: int = 30_000, seed
     return cand[cKDTree(cand).query(moved)[1]]
 
 
+def registration_transfer(src, points: np.ndarray, dst, cfg=None, seed: int = 0,
+                          n_candidates: int = 30_000) -> np.ndarray:
+    """(N, 3) points of ``src`` -> ``dst`` through a registration of ``dst`` onto ``src`` (cached)."""
+    import torch
+
+    from dexfg_framework.shape.register import RegistrationConfig, registration_to
+
+    field = registration_to(dst, src, cfg or RegistrationConfig(), seed)
+    cand, _ = dst.sample_surface(n_candidates, seed + 101)
+    with torch.no_grad():
+        u = field(torch.as_tensor(cand, dtype=torch.float32)).numpy()
+    return cand[cKDTree(u).query(np.asarray(points))[1]]
+
+
 def pck_table(errors: np.ndarray, diagonals: np.ndarray) -> dict[str, float]:
     rel = errors / diagonals
     return {f"pck_{t}": float((rel < t).mean()) if len(rel) else float("nan") for t in THRESHOLDS}
@@ -34,32 +51,42 @@ def pck_table(errors: np.ndarray, diagonals: np.ndarray) -> dict[str, float]:
 def evaluate_keypoints(category, corr, instances: list[int] | None = None) -> dict:
     """PCK of keypoint transfer from instance 0 to ``instances`` (default: the test split).
 
-    Returns a JSON-ready dict: ``pck_0.01``, ``pck_0.02``, ``n_keypoints``, ``baseline`` (same
-    keys), ``per_keypoint`` mean relative errors and ``per_instance`` details.
+    Returns a JSON-ready dict: ``pck_0.01``, ``pck_0.02``, ``n_keypoints``, ``baseline`` and
+    ``registration_baseline`` (same keys), ``per_keypoint`` mean relative errors and
+    ``per_instance`` details.
     """
+    from dexfg_framework.shape.train import trained_config
+
+    made = trained_config(corr.model)
     src = category.instance(0)
     names = [k for k in category.spec.keypoints if k in src.keypoints]
     if not names:
         raise DexfgError(f"category {category.name!r} has no keypoints to evaluate")
     k_src = np.stack([src.keypoints[k] for k in names])
     idx = category.test_indices if instances is None else instances
-    errs, base_errs, diags, per_instance = [], [], [], []
+    errs, base_errs, reg_errs, diags, per_instance = [], [], [], [], []
     for i in idx:
         dst = category.instance(i)
         truth = np.stack([dst.keypoints[k] for k in names])
         pred = corr.map_points(src, k_src, dst)
         base = bbox_transfer(src, k_src, dst)
+        registered = registration_transfer(src, k_src, dst, made.registration, made.seed)
         e = np.linalg.norm(pred - truth, axis=1)
         b = np.linalg.norm(base - truth, axis=1)
+        r = np.linalg.norm(registered - truth, axis=1)
         errs.append(e)
         base_errs.append(b)
+        reg_errs.append(r)
         diags.append(np.full(len(names), dst.diagonal))
         per_instance.append({"instance": dst.name, "diagonal_m": round(dst.diagonal, 5),
                              "error_mm": {k: round(float(v) * 1000, 2) for k, v in zip(names, e)},
-                             "baseline_error_mm": {k: round(float(v) * 1000, 2) for k, v in zip(names, b)}})
+                             "baseline_error_mm": {k: round(float(v) * 1000, 2) for k, v in zip(names, b)},
+                             "registration_error_mm": {k: round(float(v) * 1000, 2) for k, v in zip(names, r)}})
     e, b, d = np.concatenate(errs), np.concatenate(base_errs), np.concatenate(diags)
+    r = np.concatenate(reg_errs)
     rel = (e / d).reshape(len(idx), len(names))
     return {"category": category.name, "instances": [p["instance"] for p in per_instance],
             "n_keypoints": int(e.size), **pck_table(e, d), "baseline": {**pck_table(b, d), "n_keypoints": int(b.size)},
+            "registration_baseline": {**pck_table(r, d), "n_keypoints": int(r.size)},
             "per_keypoint": {k: round(float(v), 4) for k, v in zip(names, rel.mean(0))},
             "per_instance": per_instance}

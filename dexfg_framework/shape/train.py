@@ -18,10 +18,12 @@ their rims along their walls); and the last term makes the learned template the 
 template instance (instance 0, on which the demonstrations are made), so contact carried
 through template space starts undistorted.
 
-``warp_prior`` chooses B_i: ``box`` (above) or ``identity`` (DIT's own prior), and ``w_warp`` its
-weight; both are per-category settings (``shape_training`` in category.yaml): a strong box prior
-suits categories whose parts scale with the whole (flashlights), a weak one categories where a
-part's length moves the box (a camera's lens).
+``warp_prior`` chooses B_i: ``box`` (above), ``identity`` (DIT's own prior) or ``registration``
+(a non-rigid registration of instance i onto the template instance, fitted before training by
+:mod:`dexfg_framework.shape.register` without any labels: box alignment plus a smooth, fold-free
+displacement field, so parts whose size varies on their own, such as a pen's clip or a scissors'
+rings, are pulled towards their counterparts), and ``w_warp`` its weight; both are per-category
+settings (``shape_training`` in category.yaml).
 
 Checkpoints are written every ``checkpoint_every`` steps (atomically); a run started again with
 the same configuration resumes from the last one. Batches are drawn from a generator seeded by
@@ -42,6 +44,7 @@ import torch
 
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.shape.model import ShapeModel, ShapeModelConfig
+from dexfg_framework.shape.register import RegistrationConfig, registration_to
 from dexfg_framework.shape.samples import SampleConfig, category_scale, sdf_samples
 
 
@@ -59,14 +62,16 @@ class TrainConfig:
     pair_points: int = 256  # per instance and step
     w_code: float = 1e-3
     w_ident: float = 1.0
-    warp_prior: str = "box"  # "box" or "identity": what the point-wise warp regulariser pulls towards
+    warp_prior: str = "box"  # "box", "identity" or "registration": what the point-wise warp regulariser pulls towards
     checkpoint_every: int = 250
     seed: int = 0
     model: ShapeModelConfig = field(default_factory=ShapeModelConfig)
     samples: SampleConfig = field(default_factory=SampleConfig)
+    registration: RegistrationConfig = field(default_factory=RegistrationConfig)  # for warp_prior registration
 
 
-WARP_PRIORS = ("box", "identity")
+WARP_PRIORS = ("box", "identity", "registration")
+NESTED = ("samples", "model", "registration")
 
 
 def train_config_for(category, **overrides) -> TrainConfig:
@@ -87,7 +92,7 @@ def train_config_for(category, **overrides) -> TrainConfig:
 
 
 def config_from_dict(settings: dict, where: str = "shape_training") -> TrainConfig:
-    """A TrainConfig from a flat mapping (``samples`` and ``model`` may be nested mappings)."""
+    """A TrainConfig from a flat mapping (``samples``, ``model``, ``registration`` may be nested mappings)."""
     from dataclasses import fields
 
     def build(cls, values: dict, prefix: str):
@@ -98,12 +103,17 @@ def config_from_dict(settings: dict, where: str = "shape_training") -> TrainConf
             if key not in known:
                 raise DexfgError(f"{where}.{prefix}{key}: unknown setting (known: {', '.join(known)})")
             default = getattr(defaults, key)
-            if key in ("samples", "model"):
+            if key in NESTED:
                 if not isinstance(value, dict):
                     raise DexfgError(f"{where}.{prefix}{key}: expected a mapping, got {value!r}")
                 kw[key] = build(type(default), value, f"{prefix}{key}.")
                 continue
-            if isinstance(default, str):
+            if isinstance(default, tuple):  # a list of numbers
+                ok = (isinstance(value, (list, tuple)) and len(value) > 0
+                      and all(isinstance(v, (int, float)) and not isinstance(v, bool) and np.isfinite(v) for v in value))
+                if ok:
+                    value = tuple(float(v) for v in value)
+            elif isinstance(default, str):
                 ok = isinstance(value, str)
             elif isinstance(value, bool):
                 ok = False
@@ -112,7 +122,8 @@ def config_from_dict(settings: dict, where: str = "shape_training") -> TrainConf
             else:  # float: ints are taken too
                 ok = isinstance(value, (int, float)) and bool(np.isfinite(value))
             if not ok:
-                raise DexfgError(f"{where}.{prefix}{key}: expected {type(default).__name__}, got {value!r}")
+                kind = "a list of numbers" if isinstance(default, tuple) else type(default).__name__
+                raise DexfgError(f"{where}.{prefix}{key}: expected {kind}, got {value!r}")
             kw[key] = float(value) if isinstance(default, float) else value
         return cls(**kw)
 
@@ -134,11 +145,11 @@ def clamp(x: torch.Tensor, delta: float) -> torch.Tensor:
 
 
 def shape_losses(model: ShapeModel, x: torch.Tensor, sdf: torch.Tensor, rows: torch.Tensor, cfg: TrainConfig,
-                 gen: torch.Generator, boxes: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
+                 gen: torch.Generator, prior: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
     """The training loss terms for (I, P, 3) samples ``x`` with (I, P) ``sdf`` of code rows ``rows`` (I,).
 
-    ``boxes`` (all codes, 2, 3): each training instance's normalised bounding box (lo, hi),
-    row 0 the template instance's; without it the warp prior is the identity.
+    ``prior`` (I, P, 3): where the warp prior puts each sample in template space (normalised,
+    see :func:`warp_prior_targets`); without it the prior is the identity.
     """
     I, P, _ = x.shape
     codes = model.codes[rows]  # (I, latent)
@@ -150,7 +161,7 @@ def shape_losses(model: ShapeModel, x: torch.Tensor, sdf: torch.Tensor, rows: to
     on = sdf == 0  # samples exactly on the surface: the warped surface must lie on the template's
     terms["surface"] = pred[on].abs().mean() if on.any() else pred.new_zeros(())
     near = (sdf.abs() < delta).reshape(-1)
-    prior = x if boxes is None or cfg.warp_prior == "identity" else box_align(x, boxes[rows], boxes[0])
+    prior = x if prior is None else prior
     disp = (u - prior.reshape(-1, 3)).pow(2).sum(-1)
     terms["warp"] = disp[near].mean() if near.any() else disp.mean()
     # point pairs: a near-surface point and a neighbour 1-3 % of the size away
@@ -178,6 +189,39 @@ def box_align(x: torch.Tensor, box: torch.Tensor, template_box: torch.Tensor) ->
     lo, hi = box[:, None, 0], box[:, None, 1]
     t_lo, t_hi = template_box[0], template_box[1]
     return t_lo + (x - lo) * (t_hi - t_lo) / (hi - lo).clamp_min(1e-6)
+
+
+def warp_prior_targets(objs: list, points_n: np.ndarray, scale: float, cfg: TrainConfig, template) -> np.ndarray:
+    """(I, N, 3) where the warp prior ``cfg.warp_prior`` sends (I, N, 3) normalised samples of ``objs``.
+
+    ``template``: the template instance (an ObjectMesh); box and registration priors lay each
+    instance onto it. Registrations are fitted once and cached (DEXFG_CACHE/registrations).
+    """
+    if cfg.warp_prior == "identity":
+        return points_n.copy()
+    out = np.empty_like(points_n)
+    for i, (obj, x) in enumerate(zip(objs, points_n)):
+        out[i] = instance_prior(obj, x, scale, cfg.warp_prior, template, cfg.registration, cfg.seed)
+    return out
+
+
+def instance_prior(obj, x_n: np.ndarray, scale: float, warp_prior: str, template,
+                   registration: RegistrationConfig = RegistrationConfig(), seed: int = 0) -> np.ndarray:
+    """(N, 3) normalised points of ``obj`` -> (N, 3) their prior template-space positions."""
+    if warp_prior == "identity":
+        return np.array(x_n, copy=True)
+    x = torch.as_tensor(np.asarray(x_n), dtype=torch.float32)
+    if warp_prior == "box":
+        box = torch.as_tensor(obj.mesh.bounds / scale, dtype=torch.float32)
+        tbox = torch.as_tensor(template.mesh.bounds / scale, dtype=torch.float32)
+        return box_align(x[None], box[None], tbox)[0].numpy()
+    if warp_prior == "registration":
+        if obj.name == template.name and np.array_equal(obj.mesh.vertices, template.mesh.vertices):
+            return np.array(x_n, copy=True)  # the template instance onto itself
+        field = registration_to(obj, template, registration, seed)
+        with torch.no_grad():
+            return (field(x * scale) / scale).numpy()
+    raise DexfgError(f"warp prior {warp_prior!r} is not one of {', '.join(WARP_PRIORS)}")
 
 
 def training_data(category, cfg: TrainConfig) -> tuple[list, float, np.ndarray, np.ndarray]:
@@ -227,7 +271,7 @@ def train_shape_model(category, out: str | Path, cfg: TrainConfig = TrainConfig(
         start, elapsed, history = int(state["step"]), float(state["elapsed"]), list(state["history"])
     X = torch.as_tensor(pts)
     S = torch.as_tensor(sdf)
-    boxes = torch.as_tensor(np.stack([o.mesh.bounds for o in objs]) / scale, dtype=torch.float32)
+    B = torch.as_tensor(warp_prior_targets(objs, pts, scale, cfg, objs[0]), dtype=torch.float32)
     I_all, N = S.shape
     t0 = time.perf_counter()
     terms = {}
@@ -241,7 +285,7 @@ def train_shape_model(category, out: str | Path, cfg: TrainConfig = TrainConfig(
         x = X[rows[:, None], cols]
         s = S[rows[:, None], cols]
         opt.zero_grad(set_to_none=True)
-        terms = shape_losses(model, x, s, rows, cfg, gen, boxes)
+        terms = shape_losses(model, x, s, rows, cfg, gen, B[rows[:, None], cols])
         terms["total"].backward()
         opt.step()
         sched.step()
@@ -276,20 +320,18 @@ def _save_checkpoint(path: Path, model, opt, sched, step: int, elapsed: float, h
 
 def infer_code(model: ShapeModel, points_n: torch.Tensor, sdf_n: torch.Tensor, steps: int = 400,
                batch: int = 4096, lr: float = 5e-3, w_code: float = 1e-3, seed: int = 0,
-               box: torch.Tensor | None = None, template_box: torch.Tensor | None = None,
-               w_warp: float = TrainConfig.w_warp, warp_prior: str = "box") -> torch.Tensor:
+               prior_n: torch.Tensor | None = None, w_warp: float = TrainConfig.w_warp) -> torch.Tensor:
     """A latent code for a new shape from (N, 3) normalised samples and their (N,) normalised SDF.
 
-    The network stays fixed; the code starts at the mean of the training codes. The warp prior
-    of training is applied here too (``warp_prior`` "box": towards laying the shape's normalised
-    bounding box ``box`` (2, 3) onto the template instance's ``template_box``, needs both;
-    "identity": towards no warp), so an unseen shape is warped the way training shapes were.
+    The network stays fixed; the code starts at the mean of the training codes. ``prior_n``
+    (N, 3): where the warp prior of training sends each sample (:func:`instance_prior`), pulled
+    towards with weight ``w_warp`` as in training, so an unseen shape is warped the way training
+    shapes were; without it there is no warp prior.
     """
     gen = torch.Generator().manual_seed(seed)
     code = model.codes.detach().mean(0).clone().requires_grad_()
     opt = torch.optim.Adam([code], lr=lr)
     delta = model.cfg.clamp
-    use_prior = warp_prior == "identity" or (box is not None and template_box is not None)
     for p in model.parameters():
         p.requires_grad_(False)
     try:
@@ -300,10 +342,9 @@ def infer_code(model: ShapeModel, points_n: torch.Tensor, sdf_n: torch.Tensor, s
             u = model.warp(x, c)
             pred = model.template(u)
             loss = (clamp(pred, delta) - clamp(sdf_n[idx], delta)).abs().mean() + w_code * code.pow(2).sum()
-            if use_prior:
+            if prior_n is not None:
                 near = sdf_n[idx].abs() < delta
-                prior = x if warp_prior == "identity" else box_align(x[None], box[None], template_box)[0]
-                loss = loss + w_warp * (u[near] - prior[near]).pow(2).sum(-1).mean()
+                loss = loss + w_warp * (u[near] - prior_n[idx][near]).pow(2).sum(-1).mean()
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -319,19 +360,29 @@ def trained_prior(model: ShapeModel) -> tuple[float, str]:
     return float(tc.get("w_warp", TrainConfig.w_warp)), str(tc.get("warp_prior", "box"))
 
 
-def infer_code_for_mesh(model: ShapeModel, obj, steps: int = 400, seed: int = 0,
-                        template_bounds=None) -> torch.Tensor:
+def trained_config(model: ShapeModel) -> TrainConfig:
+    """The TrainConfig recorded in the model's file (fields it lacks take the defaults)."""
+    tc = dict(model.info.get("train_config") or {})
+    known = {f for f in TrainConfig.__dataclass_fields__}
+    try:
+        return config_from_dict({k: v for k, v in tc.items() if k in known}, "shape model file: train_config")
+    except DexfgError:
+        return TrainConfig()
+
+
+def infer_code_for_mesh(model: ShapeModel, obj, steps: int = 400, seed: int = 0, template=None) -> torch.Tensor:
     """A latent code for an ObjectMesh (in the category's canonical frame) not seen in training.
 
-    ``template_bounds`` (2, 3): the template instance's bounding box in metres, for a box prior.
-    The warp prior and its weight are the ones the model was trained with.
+    ``template``: the category's template instance (an ObjectMesh), needed by the box and
+    registration priors (without it those are left out). The warp prior, its weight and its
+    registration settings are the ones the model was trained with.
     """
     cfg = SampleConfig(n_points=20_000)
     pts, sdf = sdf_samples(obj, model.scale, cfg, seed=seed)
-    box = tbox = None
-    if template_bounds is not None:
-        box = torch.as_tensor(obj.mesh.bounds / model.scale, dtype=torch.float32)
-        tbox = torch.as_tensor(np.asarray(template_bounds) / model.scale, dtype=torch.float32)
+    tc = trained_config(model)
     w_warp, prior = trained_prior(model)
-    return infer_code(model, torch.as_tensor(pts), torch.as_tensor(sdf), steps=steps, seed=seed, box=box,
-                      template_box=tbox, w_warp=w_warp, warp_prior=prior)
+    target = None
+    if prior == "identity" or template is not None:
+        target = torch.as_tensor(instance_prior(obj, pts, model.scale, prior, template, tc.registration, tc.seed))
+    return infer_code(model, torch.as_tensor(pts), torch.as_tensor(sdf), steps=steps, seed=seed,
+                      prior_n=target, w_warp=w_warp)

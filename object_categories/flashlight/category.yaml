@@ -15,4 +15,4 @@ keypoints: [lens_center, tail_center, switch_top, head_rim_top, head_rim_bottom,
 regions: [head, barrel, switch, tail]
 demos: [demos/use.demo.yaml]
 weights: {shape_model: weights/shape_model.safetensors}
-shape_training: {w_warp: 1.0}   # chosen by a settings sweep: docs/correspondence/README.md
+shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md

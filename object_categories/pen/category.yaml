@@ -16,3 +16,4 @@ keypoints: [tip, cap_end_center, clip_top, clip_base, grip_top, grip_bottom]
 regions: [tip, grip, barrel, clip, cap_end]
 demos: [demos/use.demo.yaml]
 weights: {shape_model: weights/shape_model.safetensors}
+shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md

@@ -15,4 +15,4 @@ keypoints: [blade_tip, pivot_top, thumb_ring_inner, thumb_ring_outer, finger_rin
 regions: [thumb_ring, finger_ring, blades, pivot]
 demos: [demos/use.demo.yaml]
 weights: {shape_model: weights/shape_model.safetensors}
-shape_training: {w_warp: 0.005}   # chosen by a settings sweep: docs/correspondence/README.md
+shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md
