@@ -26,7 +26,7 @@ from dexfg_framework.shape.model import ShapeModel
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "correspondence"
 SCANS = ROOT.parent / "shared" / "reference" / "objects"
-PICTURE_CATEGORIES = ["mug", "spray_bottle", "knife", "pen"]
+PICTURE_CATEGORIES = ["mug", "spray_bottle", "knife", "pen", "scissors"]
 #: real scans placed into a category frame: (category, file, xyz, rpy)
 REAL = [("mug", "mug/ocrtoc_mug.ply", (0.0118, 0.0, 0.0407), (0.0, 0.0, math.pi)),  # body axis onto z, base at 0
         ("pen", "pen/ocrtoc_black_marker.ply", (0.0, 0.0, 0.0), (0.0, 0.0, math.pi))]

@@ -356,12 +356,13 @@ def infer_code(model: ShapeModel, points_n: torch.Tensor, sdf_n: torch.Tensor, s
 
 def trained_prior(model: ShapeModel) -> tuple[float, str]:
     """(w_warp, warp_prior) the model was trained with (recorded in its file), else the defaults."""
-    tc = model.info.get("train_config") or {}
-    return float(tc.get("w_warp", TrainConfig.w_warp)), str(tc.get("warp_prior", "box"))
+    tc = trained_config(model)
+    return tc.w_warp, tc.warp_prior
 
 
 def trained_config(model: ShapeModel) -> TrainConfig:
-    """The TrainConfig recorded in the model's file (fields it lacks take the defaults)."""
+    """The TrainConfig recorded in the model's file (fields it lacks take the defaults; a record
+    this version cannot read gives the defaults)."""
     tc = dict(model.info.get("train_config") or {})
     known = {f for f in TrainConfig.__dataclass_fields__}
     try:
@@ -380,9 +381,9 @@ def infer_code_for_mesh(model: ShapeModel, obj, steps: int = 400, seed: int = 0,
     cfg = SampleConfig(n_points=20_000)
     pts, sdf = sdf_samples(obj, model.scale, cfg, seed=seed)
     tc = trained_config(model)
-    w_warp, prior = trained_prior(model)
     target = None
-    if prior == "identity" or template is not None:
-        target = torch.as_tensor(instance_prior(obj, pts, model.scale, prior, template, tc.registration, tc.seed))
+    if tc.warp_prior == "identity" or template is not None:
+        target = torch.as_tensor(instance_prior(obj, pts, model.scale, tc.warp_prior, template, tc.registration,
+                                                tc.seed))
     return infer_code(model, torch.as_tensor(pts), torch.as_tensor(sdf), steps=steps, seed=seed,
-                      prior_n=target, w_warp=w_warp)
+                      prior_n=target, w_warp=tc.w_warp)

@@ -15,4 +15,4 @@ keypoints: [shutter_top, lens_front_center, grip_front, base_center, top_left_co
 regions: [shutter, grip, body, lens, top]
 demos: [demos/use.demo.yaml]
 weights: {shape_model: weights/shape_model.safetensors}
-shape_training: {w_warp: 0.005, steps: 3000}   # chosen by a settings sweep: docs/correspondence/README.md
+shape_training: {warp_prior: registration, w_warp: 20, steps: 3000}   # chosen by a settings sweep: docs/correspondence/README.md

@@ -15,3 +15,4 @@ keypoints: [blade_tip, heel, spine_base, edge_mid, handle_end, handle_top_mid]
 regions: [blade, handle, spine]
 demos: [demos/use.demo.yaml]
 weights: {shape_model: weights/shape_model.safetensors}
+shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md
