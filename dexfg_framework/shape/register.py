@@ -7,10 +7,10 @@ by a symmetric Chamfer distance between the moved source surface and the target 
 nearest neighbours matched on position and normal (so a thin part's two faces do not swap),
 with a penalty on the field's Jacobian (its distance from the identity, which keeps the field
 smooth, and a barrier on a small or negative determinant, which keeps it from folding: a fold
-is locally an isometry, so edge-length terms do not see it). The field answers where every point of the source's space lands, not only its
-surface samples, so it serves as the point-wise warp prior ``B_i`` of the shape model
-(``warp_prior: registration``): unlike a box alignment, it follows parts whose size varies on
-their own (a pen's clip, a scissors' rings).
+is locally an isometry, so edge-length terms do not see it). The field answers where every
+point of the source's space lands, not only its surface samples, so it serves as the
+point-wise warp prior ``B_i`` of the shape model (``warp_prior: registration``): unlike a box
+alignment, it follows parts whose size varies on their own (a pen's clip, a scissors' rings).
 """
 from __future__ import annotations
 
