@@ -15,3 +15,4 @@ keypoints: [blade_tip, shoulder_top, bow_end, hole_edge, bow_top_face_center]
 regions: [bow, blade]
 demos: [demos/use.demo.yaml]
 weights: {shape_model: weights/shape_model.safetensors}
+shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md

@@ -15,3 +15,4 @@ keypoints: [nozzle_tip, trigger_tip, trigger_top, head_top, base_center, neck_ba
 regions: [trigger, head, nozzle, neck, body]
 demos: [demos/use.demo.yaml]
 weights: {shape_model: weights/shape_model.safetensors}
+shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md
