@@ -34,6 +34,35 @@ def cache_dir() -> Path:
     return Path(os.environ.get("DEXFG_CACHE", Path.home() / ".cache" / "dexfg"))
 
 
+def content_key(meshes, extra: str, h=None) -> str:
+    """A cache key from the meshes' vertices and faces (in order) and ``extra`` (the settings);
+    ``h``: a hashlib object already fed with anything else the data depends on."""
+    h = h or hashlib.sha256()
+    for mesh in meshes:
+        h.update(np.ascontiguousarray(mesh.vertices, dtype=np.float64).tobytes())
+        h.update(np.ascontiguousarray(mesh.faces, dtype=np.int64).tobytes())
+    h.update(extra.encode())
+    return h.hexdigest()[:32]
+
+
+def cached_arrays(kind: str, key: str, build) -> dict[str, np.ndarray]:
+    """The arrays in DEXFG_CACHE/``kind``/``key``.npz, or ``build()``'s (a dict of arrays), written
+    there atomically first. A damaged cache file is rebuilt; nothing is unpickled."""
+    path = cache_dir() / kind / f"{key}.npz"
+    if path.is_file():
+        try:
+            with np.load(path, allow_pickle=False) as z:
+                return {k: z[k] for k in z.files}
+        except (OSError, ValueError, KeyError):
+            pass
+    arrays = build()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + f".{os.getpid()}.tmp.npz")
+    np.savez(tmp, **arrays)
+    os.replace(tmp, path)
+    return arrays
+
+
 def load_mesh_file(path: Path | str, scale: float = 1.0, where: str = "") -> tuple[trimesh.Trimesh, list[str]]:
     """Read a mesh file and check it. Returns (mesh, warnings); raises SpecError naming the file.
 
@@ -149,25 +178,12 @@ class ObjectMesh:
         """The object's signed distance sampled on a grid over its bounds (cached on disk)."""
         key = (resolution, margin)
         if key not in self._grids:
-            h = hashlib.sha256()
-            h.update(np.ascontiguousarray(self.mesh.vertices, dtype=np.float64).tobytes())
-            h.update(np.ascontiguousarray(self.mesh.faces, dtype=np.int64).tobytes())
-            h.update(f"{resolution},{margin},v1".encode())
-            path = cache_dir() / "sdf" / f"{h.hexdigest()[:32]}.npz"
-            grid = None
-            if path.is_file():
-                try:
-                    with np.load(path, allow_pickle=False) as z:
-                        grid = SDFGrid(z["values"], z["lo"], z["cell"])
-                except (OSError, ValueError, KeyError):
-                    grid = None  # a damaged cache file is rebuilt
-            if grid is None:
+            def build():
                 grid = SDFGrid.from_mesh(self.mesh.vertices, self.mesh.faces, resolution, margin)
-                path.parent.mkdir(parents=True, exist_ok=True)
-                tmp = path.with_name(path.name + f".{os.getpid()}.tmp.npz")
-                np.savez(tmp, values=grid.values, lo=grid.lo, cell=grid.cell)
-                os.replace(tmp, path)
-            self._grids[key] = grid
+                return {"values": grid.values, "lo": grid.lo, "cell": grid.cell}
+
+            z = cached_arrays("sdf", content_key([self.mesh], f"{resolution},{margin},v1"), build)
+            self._grids[key] = SDFGrid(z["values"], z["lo"], z["cell"])
         return self._grids[key]
 
     def signed_distance(self, x: torch.Tensor, resolution: int = 64) -> torch.Tensor:

@@ -9,7 +9,6 @@ another instance this way.
 """
 from __future__ import annotations
 
-import os
 from dataclasses import replace
 
 import numpy as np
@@ -64,30 +63,22 @@ class Correspondence:
         (DEXFG_CACHE/codes)."""
         import hashlib
 
-        from dexfg_framework.objects.mesh import cache_dir
+        from dexfg_framework.objects.mesh import cached_arrays, content_key
         from dexfg_framework.shape.train import infer_code_for_mesh, trained_config
 
         h = hashlib.sha256()
         for t in self.model.state_dict().values():
             h.update(t.detach().cpu().contiguous().numpy().tobytes())
-        for mesh in [obj.mesh] + ([self.template.mesh] if self.template is not None else []):
-            h.update(np.ascontiguousarray(mesh.vertices, dtype=np.float64).tobytes())
-            h.update(np.ascontiguousarray(mesh.faces, dtype=np.int64).tobytes())
+        meshes = [obj.mesh] + ([self.template.mesh] if self.template is not None else [])
         # the warp prior's settings are read from the file's metadata, not its tensors
-        h.update(f"{self.infer_steps},{self.seed},{self.template is not None},{trained_config(self.model)},v2".encode())
-        path = cache_dir() / "codes" / f"{h.hexdigest()[:32]}.npy"
-        if path.is_file():
-            try:
-                return torch.as_tensor(np.load(path, allow_pickle=False))
-            except (OSError, ValueError):
-                pass
-        c = infer_code_for_mesh(self.model, obj, steps=self.infer_steps, seed=self.seed,
-                                template=self.template).detach()
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + f".{os.getpid()}.tmp.npy")
-        np.save(tmp, c.numpy())
-        os.replace(tmp, path)
-        return c
+        key = content_key(meshes, f"{self.infer_steps},{self.seed},{self.template is not None},"
+                                  f"{trained_config(self.model)},v2", h)
+
+        def build():
+            code = infer_code_for_mesh(self.model, obj, steps=self.infer_steps, seed=self.seed, template=self.template)
+            return {"code": code.detach().numpy()}
+
+        return torch.as_tensor(cached_arrays("codes", key, build)["code"])
 
     def to_template(self, obj, points: np.ndarray) -> np.ndarray:
         """(N, 3) surface points of ``obj`` (metres) -> (N, 3) template-space points (normalised units)."""

@@ -14,8 +14,6 @@ alignment, it follows parts whose size varies on their own (a pen's clip, a scis
 """
 from __future__ import annotations
 
-import hashlib
-import os
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -137,23 +135,8 @@ def register(src, dst, cfg: RegistrationConfig = RegistrationConfig(), seed: int
 
 def registration_to(src, dst, cfg: RegistrationConfig = RegistrationConfig(), seed: int = 0) -> Registration:
     """:func:`register`, memoised on disk (DEXFG_CACHE/registrations) by both meshes, the settings and seed."""
-    from dexfg_framework.objects.mesh import cache_dir
+    from dexfg_framework.objects.mesh import cached_arrays, content_key
 
-    h = hashlib.sha256()
-    for obj in (src, dst):
-        h.update(np.ascontiguousarray(obj.mesh.vertices, dtype=np.float64).tobytes())
-        h.update(np.ascontiguousarray(obj.mesh.faces, dtype=np.int64).tobytes())
-    h.update(f"{sorted(asdict(cfg).items())},{seed},v1".encode())
-    path = cache_dir() / "registrations" / f"{h.hexdigest()[:32]}.npz"
-    if path.is_file():
-        try:
-            with np.load(path, allow_pickle=False) as z:
-                return Registration.from_arrays(z)
-        except (OSError, ValueError, KeyError):
-            pass  # a damaged cache file is rebuilt
-    reg = register(src, dst, cfg, seed)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + f".{os.getpid()}.tmp.npz")
-    np.savez(tmp, **reg.to_arrays())
-    os.replace(tmp, path)
-    return reg
+    key = content_key([src.mesh, dst.mesh], f"{sorted(asdict(cfg).items())},{seed},v1")
+    return Registration.from_arrays(cached_arrays("registrations", key,
+                                                  lambda: register(src, dst, cfg, seed).to_arrays()))

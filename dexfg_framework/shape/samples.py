@@ -6,13 +6,11 @@ sample is exact (libigl winding number), in normalised units. Samples are cached
 """
 from __future__ import annotations
 
-import hashlib
-import os
 from dataclasses import dataclass
 
 import numpy as np
 
-from dexfg_framework.objects.mesh import ObjectMesh, cache_dir
+from dexfg_framework.objects.mesh import ObjectMesh, cached_arrays, content_key
 
 
 @dataclass(frozen=True)
@@ -32,17 +30,12 @@ def category_scale(meshes: list[ObjectMesh], margin: float = 1.05) -> float:
 def sdf_samples(obj: ObjectMesh, scale: float, cfg: SampleConfig = SampleConfig(), seed: int = 0
                 ) -> tuple[np.ndarray, np.ndarray]:
     """(N, 3) normalised sample points and (N,) their normalised signed distance (negative inside)."""
-    h = hashlib.sha256()
-    h.update(np.ascontiguousarray(obj.mesh.vertices, dtype=np.float64).tobytes())
-    h.update(np.ascontiguousarray(obj.mesh.faces, dtype=np.int64).tobytes())
-    h.update(f"{scale!r},{cfg},{seed},v1".encode())
-    path = cache_dir() / "shape_samples" / f"{h.hexdigest()[:32]}.npz"
-    if path.is_file():
-        try:
-            with np.load(path, allow_pickle=False) as z:
-                return z["points"], z["sdf"]
-        except (OSError, ValueError, KeyError):
-            pass  # a damaged cache file is rebuilt
+    z = cached_arrays("shape_samples", content_key([obj.mesh], f"{scale!r},{cfg},{seed},v1"),
+                      lambda: _make_samples(obj, scale, cfg, seed))
+    return z["points"], z["sdf"]
+
+
+def _make_samples(obj: ObjectMesh, scale: float, cfg: SampleConfig, seed: int) -> dict[str, np.ndarray]:
     rng = np.random.default_rng([seed, 1])
     n = cfg.n_points
     n_uni = int(n * cfg.uniform_fraction)
@@ -57,8 +50,4 @@ def sdf_samples(obj: ObjectMesh, scale: float, cfg: SampleConfig = SampleConfig(
     sdf = obj.signed_distance_exact(pts * scale) / scale
     pts = np.concatenate([pts, surf[n_near:]]).astype(np.float32)
     sdf = np.concatenate([sdf, np.zeros(n_surf)]).astype(np.float32)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + f".{os.getpid()}.tmp.npz")
-    np.savez(tmp, points=pts, sdf=sdf)
-    os.replace(tmp, path)
-    return pts, sdf
+    return {"points": pts, "sdf": sdf}

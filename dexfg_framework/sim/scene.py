@@ -12,14 +12,12 @@ cached on disk), static or free.
 """
 from __future__ import annotations
 
-import hashlib
-import os
 from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from dexfg_framework.objects.mesh import cache_dir
+from dexfg_framework.objects.mesh import cached_arrays, content_key
 
 HAND_DENSITY = 1000.0  # kg/m^3, for inertia from the geoms
 OBJECT_MASS = 0.2  # kg, spread over the pieces by volume
@@ -46,35 +44,23 @@ def _solid(v: np.ndarray, min_thickness: float = 2e-5) -> bool:
 
 def convex_pieces(mesh, max_hulls: int = 64, resolution: int = 400_000) -> list[tuple[np.ndarray, np.ndarray]]:
     """(vertices, faces) of convex pieces approximating ``mesh`` (V-HACD), cached by mesh content."""
-    h = hashlib.sha256()
-    h.update(np.ascontiguousarray(mesh.vertices, dtype=np.float64).tobytes())
-    h.update(np.ascontiguousarray(mesh.faces, dtype=np.int64).tobytes())
-    h.update(f"{max_hulls},{resolution},v1".encode())
-    path = cache_dir() / "convex" / f"{h.hexdigest()[:32]}.npz"
-    if path.is_file():
+    def build():
         try:
-            with np.load(path, allow_pickle=False) as z:
-                n = int(z["n"])
-                return [(z[f"v{i}"], z[f"f{i}"]) for i in range(n) if _solid(z[f"v{i}"])]
-        except (OSError, ValueError, KeyError):
-            pass
-    try:
-        parts = mesh.convex_decomposition(maxConvexHulls=max_hulls, resolution=resolution)
-    except Exception:  # no V-HACD binding: fall back to the convex hull (said in the record)
-        parts = [mesh.convex_hull]
-    parts = parts if isinstance(parts, list) else [parts]
-    out = []
-    for p in parts:
-        v = np.asarray(p["vertices"] if isinstance(p, dict) else p.vertices, dtype=np.float64)
-        f = np.asarray(p["faces"] if isinstance(p, dict) else p.faces, dtype=np.int64)
-        if len(v) >= 4 and len(f) >= 4 and _solid(v):
-            out.append((v, f))
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + f".{os.getpid()}.tmp.npz")
-    np.savez(tmp, n=len(out), **{f"v{i}": v for i, (v, _) in enumerate(out)},
-             **{f"f{i}": f for i, (_, f) in enumerate(out)})
-    os.replace(tmp, path)
-    return out
+            parts = mesh.convex_decomposition(maxConvexHulls=max_hulls, resolution=resolution)
+        except Exception:  # no V-HACD binding: fall back to the convex hull (said in the record)
+            parts = [mesh.convex_hull]
+        parts = parts if isinstance(parts, list) else [parts]
+        out = []
+        for p in parts:
+            v = np.asarray(p["vertices"] if isinstance(p, dict) else p.vertices, dtype=np.float64)
+            f = np.asarray(p["faces"] if isinstance(p, dict) else p.faces, dtype=np.int64)
+            if len(v) >= 4 and len(f) >= 4 and _solid(v):
+                out.append((v, f))
+        return {"n": np.array(len(out)), **{f"v{i}": v for i, (v, _) in enumerate(out)},
+                **{f"f{i}": f for i, (_, f) in enumerate(out)}}
+
+    z = cached_arrays("convex", content_key([mesh], f"{max_hulls},{resolution},v1"), build)
+    return [(z[f"v{i}"], z[f"f{i}"]) for i in range(int(z["n"])) if _solid(z[f"v{i}"])]
 
 
 @dataclass
