@@ -1,6 +1,19 @@
 #!/usr/bin/env bash
 # Set everything up on a fresh machine and run the test suite (slow tests excluded; see pyproject).
+#
+#   bash scripts/test.sh [PYTEST ARGS]            # the locked install (.venv): what CI runs
+#   bash scripts/test.sh --latest [PYTEST ARGS]   # the newest versions in range (.venv-latest):
+#                                                 # an upstream break shows up here first
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup_env.sh
-.venv/bin/python -m pytest -q "$@"
+if [ "${1:-}" = "--latest" ]; then
+  shift
+  export DEXFG_VENV=${DEXFG_VENV:-.venv-latest}
+  export DEXFG_INSTALL=latest
+  bash scripts/setup_env.sh --latest
+else
+  export DEXFG_VENV=${DEXFG_VENV:-.venv}
+  export DEXFG_INSTALL=locked
+  bash scripts/setup_env.sh
+fi
+"$DEXFG_VENV/bin/python" -m pytest -q "$@"

@@ -21,6 +21,11 @@ EXPECTED_DOF_DOA = {
 _models: dict = {}
 
 
+def pytest_collection_modifyitems(items):
+    """The install checks run first: a dependency that breaks a generator fails in seconds, by name."""
+    items.sort(key=lambda item: item.path.name != "test_install.py")
+
+
 def hand_model(name_or_folder):
     """A cached HandModel for a built-in hand name or a folder path."""
     from dexfg_framework.hands.model import HandModel

@@ -258,7 +258,10 @@ SMALL_REGISTRATION = {"n_points": 600, "steps": 80, "controls": 64}
 
 def test_registration_follows_a_part_that_box_alignment_misses():
     """A long-clipped pen registered onto the template pen: the clip's free end lands on the
-    template's clip end (to 5 mm; box alignment leaves it over 10 mm off), with no fold in the field."""
+    template's clip end (to 6 mm; box alignment leaves it over 10 mm off), with no fold in the field.
+
+    The clip end's error depends on the surface sample: 1.9-5.0 mm over seeds 0-5 with manifold3d
+    3.5.5's tessellation of the pens, 2.4-5.0 mm with 4.0.0's; the bound leaves room for both."""
     from dexfg_framework.shape.register import register
 
     pen = get_registry(load_entrypoints=False).category("pen")
@@ -270,7 +273,7 @@ def test_registration_follows_a_part_that_box_alignment_misses():
     with torch.no_grad():
         got, boxed = field(x).numpy(), field.box(x).numpy()
     err, box_err = np.linalg.norm(got - want, axis=1), np.linalg.norm(boxed - want, axis=1)
-    assert err[0] < 0.005 and box_err[0] > 0.01, (err, box_err)
+    assert err[0] < 0.006 and box_err[0] > 0.01, (err, box_err)
     assert err[1:].max() < 0.002, err
     assert field.chamfer < 0.0015, field.chamfer
     # no fold: the field's Jacobian keeps a positive determinant over the surface

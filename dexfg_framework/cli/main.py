@@ -8,9 +8,10 @@ import sys
 def build_parser() -> argparse.ArgumentParser:
     from dexfg_framework import __version__
     from dexfg_framework.cli import categories, contact, evaluate, hands, shape, synth
+    from dexfg_framework.versions import versions_line
 
     parser = argparse.ArgumentParser(prog="dexfg", description="DexFG: functional dexterous grasp synthesis")
-    parser.add_argument("--version", action="version", version=f"dexfg {__version__}")
+    parser.add_argument("--version", action="version", version=f"dexfg {__version__} ({versions_line()})")
     sub = parser.add_subparsers(dest="command", required=True)
     hands.add_parser(sub)
     categories.add_parser(sub)
@@ -34,6 +35,11 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("dexfg: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # output piped into a reader that stopped early (`| head`)
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
 
 
 if __name__ == "__main__":

@@ -74,6 +74,17 @@ def hull_points(points: Sequence[Sequence[float]]) -> Manifold:
     return Manifold.hull_points(np.asarray(points, dtype=np.float64))
 
 
+def round_offset(cs: CrossSection, delta: float, segments: int = 0) -> CrossSection:
+    """Offset a cross-section by ``delta`` (metres) with round joins of ``segments`` per full circle.
+
+    manifold3d renamed the keyword (``circular_segments`` up to 3.x, ``quality`` from 4.0), so the
+    segment count is passed by position, which both accept; ``0`` keeps manifold3d's default.
+    """
+    if segments:
+        return cs.offset(float(delta), JoinType.Round, 2.0, int(segments))
+    return cs.offset(float(delta), JoinType.Round)
+
+
 def extrude_polygon(points_2d: Sequence[Sequence[float]], thickness: float, axis: str = "z",
                     center_offset: float = 0.0, round_radius: float = 0.0) -> Manifold:
     """Extrude a simple polygon (x, y in metres, counter-clockwise) by ``thickness``.
@@ -83,7 +94,7 @@ def extrude_polygon(points_2d: Sequence[Sequence[float]], thickness: float, axis
     """
     cs = CrossSection([np.asarray(points_2d, dtype=np.float64)])
     if round_radius > 0:
-        cs = cs.offset(-round_radius, JoinType.Round).offset(round_radius, JoinType.Round)
+        cs = round_offset(round_offset(cs, -round_radius), round_radius)
     m = cs.extrude(float(thickness)).translate([0, 0, -thickness / 2 + center_offset])
     if axis == "y":
         m = m.rotate([90, 0, 0])

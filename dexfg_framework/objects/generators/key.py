@@ -24,10 +24,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from manifold3d import CrossSection, JoinType
+from manifold3d import CrossSection
 
 from dexfg_framework.objects.generator import GeneratedObject, Param, Region, ShapeGenerator, box_region
-from dexfg_framework.objects.shapes import box, cylinder, to_trimesh
+from dexfg_framework.objects.shapes import box, cylinder, round_offset, to_trimesh
 
 _MAX_CUTS = 6
 _BOW_NODES = 72  # vertices on the bow's superellipse outline
@@ -114,8 +114,7 @@ class KeyGenerator(ShapeGenerator):
         head = CrossSection([_superellipse(cx, cy, a, b, p["bow_exponent"])])
         neck_cs = CrossSection([np.array([(cx, neck_bot), (0.0, neck_bot), (0.0, neck_top), (cx, neck_top)])])
         fillet = 0.0015
-        head = (head + neck_cs).offset(fillet, JoinType.Round, circular_segments=32) \
-                               .offset(-fillet, JoinType.Round, circular_segments=32)
+        head = round_offset(round_offset(head + neck_cs, fillet, 32), -fillet, 32)
         # the closing leaves the neck's far corners (x = 0) square: clip anything past the shoulder
         head = head ^ CrossSection.square([0.2, 0.2]).translate([-0.2, -0.1])
         outline = (head + blade).simplify(1e-7)

@@ -14,10 +14,10 @@ knife about 2 cm), spine 1.5-3 mm thick, bolsters 0.8-1.6 cm long, handles 8.5-1
 from __future__ import annotations
 
 import numpy as np
-from manifold3d import CrossSection, JoinType, Manifold
+from manifold3d import CrossSection, Manifold
 
 from dexfg_framework.objects.generator import GeneratedObject, Param, Region, ShapeGenerator, box_region
-from dexfg_framework.objects.shapes import box, extrude_polygon, hull, loft_x, to_trimesh
+from dexfg_framework.objects.shapes import box, extrude_polygon, hull, loft_x, round_offset, to_trimesh
 
 _EDGE_THICKNESS = 0.0004   # the blade's thickness at the cutting edge (a blunt 0.4 mm, to stay a solid)
 _DISC = 1e-4               # depth of the thin cross-section slabs hulled into the bolster
@@ -27,8 +27,7 @@ _N_CURVE = 24              # outline samples along the belly and along the dropp
 def _rounded_section(x: float, thick: float, height: float, zc: float, corner: float) -> Manifold:
     """A thin slab at ``x`` whose y-z cross-section is a rounded rectangle (thick along y, height along z)."""
     r = min(corner, 0.49 * thick, 0.49 * height)
-    cs = CrossSection.square([thick - 2 * r, height - 2 * r], center=True).offset(
-        r, JoinType.Round, circular_segments=32)
+    cs = round_offset(CrossSection.square([thick - 2 * r, height - 2 * r], center=True), r, 32)
     # extrude along local z, then turn local (x, y, z) into world (y, z, x)
     m = cs.extrude(_DISC).translate([0, 0, -_DISC / 2])
     m = m.transform(np.array([[0.0, 0.0, 1.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]]))
@@ -37,8 +36,7 @@ def _rounded_section(x: float, thick: float, height: float, zc: float, corner: f
 
 def _unit_rounded_rect(corner: float) -> CrossSection:
     """A 1 x 1 square centred at the origin with corners rounded by ``corner`` (< 0.5)."""
-    return CrossSection.square([1 - 2 * corner, 1 - 2 * corner], center=True).offset(
-        corner, JoinType.Round, circular_segments=32)
+    return round_offset(CrossSection.square([1 - 2 * corner, 1 - 2 * corner], center=True), corner, 32)
 
 
 class KnifeGenerator(ShapeGenerator):
