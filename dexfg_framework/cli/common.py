@@ -1,7 +1,22 @@
 """Pieces the ``dexfg`` subcommands share."""
 from __future__ import annotations
 
+import argparse
 import sys
+
+
+def int_at_least(least: int):
+    """An argparse ``type``: a whole number >= ``least`` (else a usage error, exit 2)."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+        if value < least:
+            raise argparse.ArgumentTypeError(f"{value} is below {least}; give a whole number >= {least}")
+        return value
+    parse.__name__ = f"int >= {least}"
+    return parse
 
 
 def registry(load: str):

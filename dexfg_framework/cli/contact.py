@@ -6,6 +6,8 @@ from pathlib import Path
 
 
 def add_parser(sub) -> None:
+    from dexfg_framework.cli.common import int_at_least
+
     c = sub.add_parser("contact", help="extract a demonstration's contact maps and render them")
     c.add_argument("--category", help="use this category's first demonstration")
     c.add_argument("--instance", help="carry the contact to this instance by contact diffusion (default: the "
@@ -21,7 +23,7 @@ def add_parser(sub) -> None:
     c.add_argument("--out", help="PNG to write")
     c.add_argument("--save", help="write the contact maps to this .npz")
     c.add_argument("--json", action="store_true", help="print the per-segment counts as JSON")
-    c.add_argument("--points", type=int, default=2048, help="object surface samples")
+    c.add_argument("--points", type=int_at_least(1), default=2048, help="object surface samples")
     c.set_defaults(func=cmd_contact)
 
     d = sub.add_parser("demo", help="author and inspect demonstrations")
@@ -29,9 +31,9 @@ def add_parser(sub) -> None:
     a = ds.add_parser("author", help="optimise a starting grasp so its targets touch their regions; save it")
     a.add_argument("start", help="a demo file with the starting wrist, joints and targets")
     a.add_argument("--out", required=True, help="demonstration file to write")
-    a.add_argument("--steps", type=int, default=400)
-    a.add_argument("--starts", type=int, default=6, help="perturbed starts optimised together")
-    a.add_argument("--seed", type=int, default=0)
+    a.add_argument("--steps", type=int_at_least(0), default=400)
+    a.add_argument("--starts", type=int_at_least(1), default=6, help="perturbed starts optimised together")
+    a.add_argument("--seed", type=int_at_least(0), default=0)
     a.add_argument("--render", help="also render the demo's contact maps to this PNG")
     a.set_defaults(func=cmd_author)
     v = ds.add_parser("show", help="render a demonstration's grasp from six sides")

@@ -6,11 +6,13 @@ import sys
 
 
 def add_parser(sub) -> None:
+    from dexfg_framework.cli.common import int_at_least
+
     e = sub.add_parser("eval", help="evaluate grasp datasets: SR, eps-quality, OD, HRD, penetration, functionality")
     e.add_argument("folders", nargs="+", help="dataset folders (from dexfg synth)")
     e.add_argument("--json", action="store_true", help="print the summary as JSON")
     e.add_argument("--report", help="write a Markdown report here (with a CSV and PNG plots beside it)")
-    e.add_argument("--workers", type=int, default=None, help="processes (default: the CPU count)")
+    e.add_argument("--workers", type=int_at_least(1), default=None, help="processes (default: the CPU count)")
     e.add_argument("--no-sim", action="store_true", help="skip the MuJoCo SR and OD simulations")
     e.set_defaults(func=cmd_eval)
 
@@ -28,17 +30,16 @@ def cmd_eval(args) -> int:
     from dexfg_framework.errors import DexfgError
     from dexfg_framework.evaluate.metrics import EvalConfig
     from dexfg_framework.evaluate.report import evaluate_datasets, markdown_tables, summarise, write_report
+    from dexfg_framework.cli.synth import damaged_exit, print_problem
     from dexfg_framework.synth.dataset import GraspDataset
 
     cfg = EvalConfig()
     if args.no_sim:
         cfg = replace(cfg, simulate=False)
-    if args.workers is not None and args.workers < 1:
-        raise DexfgError(f"--workers {args.workers}: give at least 1")
-    datasets = [GraspDataset.open(f) for f in args.folders]  # every folder checked before any work
+    datasets = [GraspDataset.open(f, on_problem=print_problem) for f in args.folders]  # all checked before any work
     total = sum(len(d) for d in datasets)
     with tqdm(total=total, desc="evaluating", unit="grasp", file=sys.stderr) as bar:
-        results = evaluate_datasets(args.folders, cfg, args.workers, progress=lambda r: bar.update(1))
+        results = evaluate_datasets(datasets, cfg, args.workers, progress=lambda r: bar.update(1))
     if not results:
         raise DexfgError(f"{', '.join(args.folders)}: no grasp records to evaluate")
     summary = summarise(results)
@@ -50,7 +51,7 @@ def cmd_eval(args) -> int:
         print(json.dumps(summary, indent=2))
     else:
         print(markdown_tables(summary))
-    return 0
+    return damaged_exit(datasets)
 
 
 def cmd_planners(args) -> int:

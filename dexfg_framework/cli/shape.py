@@ -9,16 +9,18 @@ from pathlib import Path
 
 
 def add_parser(sub) -> None:
+    from dexfg_framework.cli.common import int_at_least
+
     t = sub.add_parser("train", help="train models")
     ts = t.add_subparsers(dest="train_command", required=True)
     s = ts.add_parser("shape", help="train a category's shape model (deep implicit template)")
     s.add_argument("--category", required=True)
     s.add_argument("--out", help="weights file (default: the category's weights.shape_model, or "
                                  "CATEGORY_FOLDER/weights/shape_model.safetensors)")
-    s.add_argument("--steps", type=int, default=None, help="training steps (default 1500)")
-    s.add_argument("--seed", type=int, default=0)
-    s.add_argument("--threads", type=int, default=None, help="torch CPU threads")
-    s.add_argument("--checkpoint-every", type=int, default=None)
+    s.add_argument("--steps", type=int_at_least(1), default=None, help="training steps (default 1500)")
+    s.add_argument("--seed", type=int_at_least(0), default=0)
+    s.add_argument("--threads", type=int_at_least(1), default=None, help="torch CPU threads")
+    s.add_argument("--checkpoint-every", type=int_at_least(1), default=None)
     s.add_argument("--w-warp", type=float, default=None,
                    help="weight of the point-wise warp regulariser (default: category.yaml shape_training, else 0.05)")
     s.add_argument("--warp-prior", choices=["box", "identity", "registration"], default=None,

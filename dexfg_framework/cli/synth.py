@@ -1,4 +1,4 @@
-"""``dexfg synth`` (functional grasp synthesis into a dataset) and ``dexfg dataset show``."""
+"""``dexfg synth`` (functional grasp synthesis into a dataset), ``dexfg dataset show`` and ``repair``."""
 from __future__ import annotations
 
 import json
@@ -6,26 +6,28 @@ import sys
 
 
 def add_parser(sub) -> None:
+    from dexfg_framework.cli.common import int_at_least
+
     s = sub.add_parser("synth", help="synthesise functional grasps for a hand on a category's objects")
     s.add_argument("--hand", required=True)
     s.add_argument("--category", required=True)
     s.add_argument("--instances", nargs="+", help="instance names or indices (default: all)")
-    s.add_argument("--objects", type=int, help="the first N instances")
-    s.add_argument("--seeds", type=int, default=None, help="grasps optimised together per object (default 5)")
-    s.add_argument("--steps", type=int, default=None, help="optimisation steps (default 200)")
+    s.add_argument("--objects", type=int_at_least(1), help="the first N instances")
+    s.add_argument("--seeds", type=int_at_least(1), default=None, help="grasps optimised together per object (default 5)")
+    s.add_argument("--steps", type=int_at_least(0), default=None, help="optimisation steps (default 200)")
     s.add_argument("--planner", default=None,
                    help="grasp planner: dexfg (default), dexpilot, graspit, contactgrasp, or a plugin's")
-    s.add_argument("--grasps", type=int, default=None, help="grasps kept per object (default 1)")
+    s.add_argument("--grasps", type=int_at_least(1), default=None, help="grasps kept per object (default 1)")
     s.add_argument("--init", choices=["mapping", "mean", "direct", "fingertip"], default=None)
     s.add_argument("--off", nargs="+", default=(), metavar="TERM",
                    help="loss terms (L_C, L_A, L_G, L_IP, L_SP) or weights set to 0 (ablations)")
     s.add_argument("--no-refine", action="store_true", help="skip the MuJoCo refinement")
     s.add_argument("--refine-mode", choices=["reset", "approach"], default=None,
                    help="reset: the grasp placed and resolved by MuJoCo (default); approach: backed off, moved in, closed")
-    s.add_argument("--seed", type=int, default=None)
+    s.add_argument("--seed", type=int_at_least(0), default=None)
     s.add_argument("--render", action="store_true", help="a PNG per object under OUT/renders/")
     s.add_argument("--out", required=True, help="dataset folder (created, or resumed)")
-    s.add_argument("--threads", type=int, default=None)
+    s.add_argument("--threads", type=int_at_least(1), default=None)
     s.set_defaults(func=cmd_synth)
 
     d = sub.add_parser("dataset", help="inspect grasp datasets")
@@ -34,26 +36,38 @@ def add_parser(sub) -> None:
     v.add_argument("folder")
     v.add_argument("--json", action="store_true")
     v.set_defaults(func=cmd_show)
+    r = ds.add_parser("repair", help="move damaged lines of a dataset's shards to quarantine files (takes the lock)")
+    r.add_argument("folder")
+    r.set_defaults(func=cmd_repair)
 
 
 def cmd_synth(args) -> int:
     import torch
 
     from dexfg_framework.cli.common import registry
+    from dexfg_framework.synth.dataset import WriterLock, check_output_folder
     from dexfg_framework.synth.pipeline import config_with, instance_list, synthesize
 
-    if args.threads:
-        torch.set_num_threads(args.threads)
-    reg = registry("categories")
-    reg.hands()
-    cat = reg.category(args.category)
-    reg.hand(args.hand)  # a clear error for an unknown hand before any work
-    if args.planner:
-        reg.planner(args.planner)
-    idx = instance_list(cat, args.instances, args.objects)
     cfg = config_with(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
                       seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
                       refine_mode=args.refine_mode)
+    # --out first: a file, an uncreatable path, another run's dataset or a second writer is refused
+    # before the registry, the hand and the category are loaded
+    check_output_folder(args.out, {"category": args.category, "config_hash": cfg.hash()})
+    lock = WriterLock(args.out).acquire()
+    try:
+        if args.threads:
+            torch.set_num_threads(args.threads)
+        reg = registry("categories")
+        reg.hands()
+        cat = reg.category(args.category)
+        reg.hand(args.hand)  # a clear error for an unknown hand before any work
+        if args.planner:
+            reg.planner(args.planner)
+        idx = instance_list(cat, args.instances, args.objects)
+    except BaseException:
+        lock.abandon()
+        raise
     from tqdm import tqdm
 
     bar = {"b": None}
@@ -65,7 +79,8 @@ def cmd_synth(args) -> int:
         bar["b"].set_postfix_str(name)
         bar["b"].refresh()
 
-    ds = synthesize(args.hand, cat.name, args.out, idx, cfg, render=args.render, registry=reg, progress=progress)
+    ds = synthesize(args.hand, cat.name, args.out, idx, cfg, render=args.render, registry=reg, progress=progress,
+                    lock=lock)
     if bar["b"] is not None:
         bar["b"].close()
     s = ds.summary()
@@ -74,15 +89,42 @@ def cmd_synth(args) -> int:
     return 0
 
 
+def print_problem(problem) -> None:
+    """A damaged dataset line, reported on stderr as the reading goes."""
+    print(f"dexfg: warning: {problem}", file=sys.stderr)
+
+
+def damaged_exit(datasets) -> int:
+    """0, or 2 with a closing line when reading skipped damaged lines (every valid record was used)."""
+    n = sum(len(d.problems) for d in datasets)
+    if not n:
+        return 0
+    folders = " ".join(str(d.folder) for d in datasets if d.problems)
+    print(f"dexfg: {n} damaged line(s) skipped (nothing was changed); `dexfg dataset repair {folders}` "
+          "moves them to quarantine files", file=sys.stderr)
+    return 2
+
+
 def cmd_show(args) -> int:
     from dexfg_framework.synth.dataset import GraspDataset
 
-    s = GraspDataset.open(args.folder).summary()
+    ds = GraspDataset.open(args.folder, on_problem=print_problem)
+    s = ds.summary()
     if args.json:
         print(json.dumps(s, indent=2))
-        return 0
-    print(f"{s['folder']}: {s['records']} grasps, hand {s['hand']}, category {s['category']}")
-    print(f"  instances: {', '.join(s['instances'])}")
-    print(f"  refined in MuJoCo: {s['refined']}; mean {s['mean_seconds']} s per object; "
-          f"DexFG {s['framework_version']}, hand spec {str(s['hand_spec_hash'])[:12]}")
+    else:
+        print(f"{s['folder']}: {s['records']} grasps, hand {s['hand']}, category {s['category']}")
+        print(f"  instances: {', '.join(s['instances'])}")
+        print(f"  refined in MuJoCo: {s['refined']}; mean {s['mean_seconds']} s per object; "
+              f"DexFG {s['framework_version']}, hand spec {str(s['hand_spec_hash'])[:12]}")
+    return damaged_exit([ds])
+
+
+def cmd_repair(args) -> int:
+    from dexfg_framework.synth.dataset import GraspDataset, WriterLock, read_manifest
+
+    manifest = read_manifest(args.folder)  # a folder that is not a dataset is refused, untouched
+    with WriterLock(args.folder).acquire() as lock:
+        ds = GraspDataset(args.folder, manifest, lock, on_problem=print_problem)
+    print(f"{args.folder}: {len(ds)} records; {len(ds.quarantined)} damaged line(s) moved to quarantine")
     return 0

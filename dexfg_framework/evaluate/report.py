@@ -46,55 +46,72 @@ def method_label(manifest: dict) -> str:
     return label
 
 
+def _cached_results(path: Path, config_hash: str) -> dict[str, dict]:
+    """The results in an evaluation cache made with ``config_hash`` (cut or foreign lines skipped)."""
+    cached: dict[str, dict] = {}
+    if not path.is_file():
+        return cached
+    for line in path.read_bytes().splitlines():
+        try:
+            r = json.loads(line.decode("utf-8"))
+        except (UnicodeDecodeError, json.JSONDecodeError):  # a line cut by a kill: re-evaluated
+            continue
+        if isinstance(r, dict) and r.get("eval_config_hash") == config_hash and isinstance(r.get("key"), str):
+            cached[r["key"]] = r
+    return cached
+
+
 def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | None = None,
                       progress=None) -> list[dict]:
     """Every record of the datasets evaluated in one pool of workers (cached results reused);
-    returns the results, each with its dataset's ``method``."""
-    from dexfg_framework.synth.dataset import GraspDataset
+    returns the results, each with its dataset's ``method``.
+
+    ``folders``: dataset folders or open :class:`GraspDataset` s. The records are only read; each
+    folder's ``evaluation.jsonl`` is appended to (never rewritten: results of other configs stay)
+    under its own lock, so two evaluations of one folder cannot interleave.
+    """
+    from dexfg_framework.synth.dataset import EVAL_LOCK_FILE, GraspDataset, WriterLock
 
     h = cfg.hash()
     sets = []
-    for folder in map(Path, folders):
-        ds = GraspDataset.open(folder)
-        path = folder / EVAL_FILE
-        cached: dict[str, dict] = {}
-        if path.is_file():
-            for line in path.read_text().splitlines():
-                try:
-                    r = json.loads(line)
-                except json.JSONDecodeError:  # a line cut by a kill: dropped, re-evaluated
-                    continue
-                if r.get("eval_config_hash") == h:
-                    cached[r["key"]] = r
-        # rewrite the cache without stale or cut lines; results are appended as they arrive (fsync'd)
-        tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
-        tmp.write_text("".join(json.dumps(r, sort_keys=True) + "\n" for r in cached.values()))
-        os.replace(tmp, path)
-        sets.append((folder, method_label(ds.manifest), list(ds.records()), cached))
-    todo = []
-    for k, (_, _, records, cached) in enumerate(sets):
-        for r in records:
-            if r["key"] not in cached:
-                tagged = dict(r, _dataset=k)
-                todo.append(tagged)
-    files = [(folder / EVAL_FILE).open("a") for folder, *_ in sets]
+    locks = []
     try:
-        def done(res):
-            k = res.pop("_dataset")
-            res["eval_config_hash"] = h
-            f = files[k]
-            f.write(json.dumps(res, sort_keys=True) + "\n")
-            f.flush()
-            os.fsync(f.fileno())
-            sets[k][3][res["key"]] = res
-            if progress:
-                progress(res)
+        for item in folders:
+            ds = item if isinstance(item, GraspDataset) else GraspDataset.open(item)
+            locks.append(WriterLock(ds.folder, EVAL_LOCK_FILE).acquire())
+            cached = _cached_results(ds.folder / EVAL_FILE, h)
+            sets.append((ds.folder, method_label(ds.manifest), list(ds.records()), cached))
+        todo = []
+        for k, (_, _, records, cached) in enumerate(sets):
+            for r in records:
+                if r["key"] not in cached:
+                    todo.append(dict(r, _dataset=k))
+        files = []
+        for folder, *_ in sets:
+            f = (folder / EVAL_FILE).open("ab")
+            if f.tell() and (folder / EVAL_FILE).read_bytes()[-1:] != b"\n":
+                f.write(b"\n")  # close a line cut by a kill, so the next result starts on its own line
+            files.append(f)
+        try:
+            def done(res):
+                k = res.pop("_dataset")
+                res["eval_config_hash"] = h
+                f = files[k]
+                f.write((json.dumps(res, sort_keys=True) + "\n").encode())
+                f.flush()
+                os.fsync(f.fileno())
+                sets[k][3][res["key"]] = res
+                if progress:
+                    progress(res)
 
-        for _ in evaluate_records(todo, cfg, workers, done):
-            pass
+            for _ in evaluate_records(todo, cfg, workers, done):
+                pass
+        finally:
+            for f in files:
+                f.close()
     finally:
-        for f in files:
-            f.close()
+        for lock in locks:
+            lock.release()
     out = []
     for _, label, records, cached in sets:
         for r in records:

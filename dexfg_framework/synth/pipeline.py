@@ -219,33 +219,45 @@ class Synthesizer:
 
 def synthesize(hand: str, category: str, out: str | Path, instances: list | None = None,
                config: SynthConfig = SynthConfig(), render: bool = False, registry=None,
-               progress: Callable[[int, int, str], None] | None = None):
+               progress: Callable[[int, int, str], None] | None = None, lock=None):
     """Synthesise grasps for ``instances`` (default: every instance) into the dataset ``out``.
 
-    Resumes: instances already in the dataset are skipped. Returns the GraspDataset.
+    ``out`` is checked and its writer lock taken before any setup work (a second writer, a file, an
+    uncreatable path or another run's dataset is refused at once; ``lock``: a
+    :class:`~dexfg_framework.synth.dataset.WriterLock` of ``out`` the caller already holds); a folder
+    this call created is removed again if setup fails. Resumes: instances already in the dataset are skipped. Returns
+    the GraspDataset (its lock released).
     """
     from dexfg_framework import __version__
-    from dexfg_framework.synth.dataset import GraspDataset
+    from dexfg_framework.synth.dataset import GraspDataset, WriterLock, check_output_folder
 
-    syn = Synthesizer(hand, category, config, registry)
-    cat = syn.category
-    idx = list(range(cat.n_instances)) if instances is None else [cat.index_of(i) for i in instances]
-    names = [cat.instance_name(i) for i in idx]
-    manifest = {"framework_version": __version__, "hand": syn.model.name,
-                "hand_spec_hash": syn.model.description.spec_hash(), "category": cat.name,
-                "config_hash": config.hash(), "config": config.as_dict(), "seed": config.seed,
-                "instances": names, "demo": str(syn.demo.path.name)}
-    ds = GraspDataset.create_or_resume(out, manifest, {"hand": hand, "category": category, **config.as_dict()})
-    todo = [(i, n) for i, n in zip(idx, names) if not all(key in ds for key in syn.record_keys(n))]
-    for k, (i, name) in enumerate(todo):
+    check_output_folder(out, {"category": category, "config_hash": config.hash()})
+    lock = lock if lock is not None and lock.held else WriterLock(out).acquire()
+    try:
+        syn = Synthesizer(hand, category, config, registry)
+        cat = syn.category
+        idx = list(range(cat.n_instances)) if instances is None else [cat.index_of(i) for i in instances]
+        names = [cat.instance_name(i) for i in idx]
+        manifest = {"framework_version": __version__, "hand": syn.model.name,
+                    "hand_spec_hash": syn.model.description.spec_hash(), "category": cat.name,
+                    "config_hash": config.hash(), "config": config.as_dict(), "seed": config.seed,
+                    "instances": names, "demo": str(syn.demo.path.name)}
+        ds = GraspDataset.create_or_resume(out, manifest, {"hand": hand, "category": category, **config.as_dict()},
+                                           lock=lock)
+    except BaseException:
+        lock.abandon()
+        raise
+    with ds:
+        todo = [(i, n) for i, n in zip(idx, names) if not all(key in ds for key in syn.record_keys(n))]
+        for k, (i, name) in enumerate(todo):
+            if progress:
+                progress(k, len(todo), name)
+            png = Path(out) / "renders" / f"{name}.png" if render else None
+            for record in syn.synthesize_object(i, render=png):
+                if record["key"] not in ds:  # a run killed between an object's records: add the missing ones
+                    ds.append(record)
         if progress:
-            progress(k, len(todo), name)
-        png = Path(out) / "renders" / f"{name}.png" if render else None
-        for record in syn.synthesize_object(i, render=png):
-            if record["key"] not in ds:  # a run killed between an object's records: add the missing ones
-                ds.append(record)
-    if progress:
-        progress(len(todo), len(todo), "")
+            progress(len(todo), len(todo), "")
     return ds
 
 
@@ -278,6 +290,9 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
     L_G, L_IP, L_SP, set to 0)."""
     off = tuple(w for name in off for w in LOSS_GROUPS.get(name, (name,)))
     optim = base.optim
+    for flag, value, least in (("--steps", steps, 0), ("--seeds", seeds, 1), ("--seed", seed, 0)):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < least):
+            raise DexfgError(f"{flag} {value!r}: give a whole number >= {least}")
     if steps is not None:
         optim = replace(optim, steps=steps)
     if seeds is not None:
