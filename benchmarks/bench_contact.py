@@ -18,6 +18,7 @@ from dexfg_framework.contact.demo import load_demo
 from dexfg_framework.contact.extract import ContactParams, extract_contact
 from dexfg_framework.contact.posed_hand import PosedHand
 from dexfg_framework.hands.model import HandModel
+from dexfg_framework.registry import get_registry
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -28,7 +29,7 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=20)
     ap.add_argument("--hand-points", type=int, default=3000)
     args = ap.parse_args()
-    demo = load_demo(args.demo)
+    demo = load_demo(args.demo, get_registry())
     model = HandModel(demo.hand_model.description, surface_points=args.hand_points)
     hand = PosedHand.from_model(model, demo.q, demo.wrist)
     params = ContactParams(n_object_points=2048)

@@ -14,7 +14,7 @@ import time
 
 import torch
 
-from dexfg_framework.hands.model import HandModel
+from dexfg_framework.registry import get_registry
 
 
 def _time(fn, runs: int, device: str) -> list[float]:
@@ -40,7 +40,7 @@ def main() -> None:
     args = ap.parse_args()
     if args.threads:
         torch.set_num_threads(args.threads)
-    model = HandModel.from_name(args.hand)
+    model = get_registry().hand_model(args.hand)
     dev = torch.device(args.device)
     lo, hi = (torch.as_tensor(x, dtype=torch.float32, device=dev) for x in (model.lower, model.upper))
     g = torch.Generator(device="cpu").manual_seed(0)

@@ -1,14 +1,11 @@
 """DexFG: hand-agnostic functional dexterous grasp synthesis."""
 from __future__ import annotations
 
-import pluggy
-
 __version__ = "0.1.0"
 
-#: Decorator for plugin hook implementations: ``@dexfg_framework.hookimpl``.
-hookimpl = pluggy.HookimplMarker("dexfg")
-
 from dexfg_framework.errors import DexfgError, PluginError, SpecError  # noqa: E402
+#: Decorator for plugin hook implementations: ``@dexfg_framework.hookimpl``.
+from dexfg_framework.plugin import hookimpl  # noqa: E402
 
 __all__ = ["hookimpl", "__version__", "DexfgError", "SpecError", "PluginError", "HandModel", "get_registry"]
 

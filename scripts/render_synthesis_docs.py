@@ -48,12 +48,11 @@ def renders(instance: int) -> None:
             print(f"{hand} {cat}: loss {rec['loss_start']:.1f} -> {rec['losses']['total']:.1f}, penetration "
                   f"{rec['refined']['penetration_before_mm']:.1f} -> {rec['refined']['penetration_after_mm']:.1f} mm, "
                   f"{rec['refined']['contacts']} contacts, {rec['timing']['total']:.1f} s", flush=True)
-    from dexfg_framework.hands.model import HandModel
     from dexfg_framework.registry import get_registry
 
     reg = get_registry(load_entrypoints=False)
     for hand in HANDS:
-        model = HandModel.from_name(hand, reg)
+        model = reg.hand_model(hand)
         items = []
         for cat in CATEGORIES:
             r = done[f"{hand}/{cat}"]
@@ -68,7 +67,6 @@ def renders(instance: int) -> None:
 def against_demo(category: str, hands=("shadow", "schunk_svh", "allegro")) -> Path:
     """The human demonstration and each hand's refined grasp on the same (demonstrated) instance."""
     from dexfg_framework.contact.demo import load_demo
-    from dexfg_framework.hands.model import HandModel
     from dexfg_framework.registry import get_registry
 
     reg = get_registry(load_entrypoints=False)
@@ -77,7 +75,7 @@ def against_demo(category: str, hands=("shadow", "schunk_svh", "allegro")) -> Pa
     items = [(f"demonstration ({demo.object.name})", demo.object, demo.hand)]
     for hand in hands:
         rec = Synthesizer(hand, category, SynthConfig()).synthesize_one(0)
-        model = HandModel.from_name(hand, reg)
+        model = reg.hand_model(hand)
         r = rec["refined"]
         q = torch.tensor([[r["q"][n] for n in model.actuated_joint_names]], dtype=torch.float64)
         W = pose_to_wrist(r["wrist"]["position"], r["wrist"]["quaternion_wxyz"])

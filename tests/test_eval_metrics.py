@@ -9,7 +9,7 @@ from scipy.optimize import minimize
 from conftest import hand_model
 from dexfg_framework.evaluate.penetration import (hand_object_penetration, overlap_volume, self_penetration,
                                                   voxel_centres)
-from dexfg_framework.evaluate.quality import contact_wrenches, epsilon_quality, grasp_epsilon
+from dexfg_framework.contact.quality import contact_wrenches, epsilon_quality, grasp_epsilon
 from dexfg_framework.geometry.sdf import sdf_box
 from dexfg_framework.registry import get_registry
 

@@ -12,13 +12,13 @@ import trimesh
 from dexfg_framework.cli.main import main
 from dexfg_framework.evaluate.metrics import functionality, hand_rotation_distance
 from dexfg_framework.evaluate.protocol import SimProtocol, object_displacement, simulate_success
-from dexfg_framework.hands.model import HandModel
+from dexfg_framework.registry import get_registry
 from dexfg_framework.objects.mesh import ObjectMesh
 
 
 @pytest.fixture(scope="module")
 def gripper():
-    return HandModel.from_name("parallel_gripper")
+    return get_registry(load_entrypoints=False).hand_model("parallel_gripper")
 
 
 @pytest.fixture(scope="module")
@@ -116,16 +116,15 @@ def test_a_planner_plugin_registers_and_a_broken_one_is_reported():
 def test_dexpilot_switches_to_pinch_when_thumb_and_index_are_close():
     from dexfg_framework.planners.dexpilot import dexpilot_retarget
 
-    human, robot = HandModel.from_name("human"), HandModel.from_name("allegro")
+    reg = get_registry(load_entrypoints=False)
+    human, robot = reg.hand_model("human"), reg.hand_model("allegro")
     fmap = {"thumb": "thumb", "index": "index", "middle": "middle", "ring": "ring"}
     q_open = human.named_pose("open", torch.float64)
     _, info = dexpilot_retarget(human, q_open, robot, fmap)
     assert info["pinch_s1"] == 0
     # the pen demonstration's tripod: thumb and index tips within DexPilot's 3 cm
     from dexfg_framework.contact.demo import load_demo
-    from dexfg_framework.registry import get_registry
 
-    reg = get_registry()
     cat = reg.category("pen")
     demo = load_demo(cat.demo_paths()[0], reg, category=cat)
     kp = human.keypoints(human.forward_kinematics(demo.q.double()))[0]
@@ -147,7 +146,7 @@ def test_graspit_annealing_lowers_the_energy_and_autograsp_makes_contact():
     syn = Synthesizer("allegro", "mug", config_with(planner="graspit", refine=False))
     obj = syn.category.instance(0)
     from dexfg_framework.planners.base import PlanProblem
-    from dexfg_framework.synth.target import make_target
+    from dexfg_framework.optim.target import make_target
 
     target = make_target(syn.maps, obj, syn.finger_map, syn.scale)
     q0, _ = syn.initial_grasp()

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import io
+import re
 
 import numpy as np
 import pytest
@@ -30,7 +31,11 @@ def test_folder_layout(name):
     folder = HAND_DIR / name
     for f in ("README.md", "LICENSE", "hand.yaml", "anchors.yaml"):
         assert (folder / f).is_file(), f"{folder}/{f} missing"
-    assert "Source" in (folder / "README.md").read_text() or "source" in (folder / "README.md").read_text()
+    readme = (folder / "README.md").read_text()
+    # a "## Source" section that lists where each part came from (at least one "- " item)
+    section = re.search(r"^## Source[^\n]*\n+((?:- .*\n(?:  .*\n)*)+)", readme, re.M)
+    assert section, f"{folder}/README.md: no '## Source' section listing the sources"
+    assert len((folder / "LICENSE").read_text().strip()) > 200, f"{folder}/LICENSE is not a licence text"
 
 
 @pytest.mark.parametrize("name", ALL)

@@ -19,14 +19,22 @@ def _human_grasp():
 
 
 @pytest.mark.parametrize("name", ROBOTS)
-def test_mapping_lowers_the_cost_and_respects_limits(name):
+def test_mapping_lowers_the_cost_and_returns_to_its_optimum_from_a_perturbed_start(name):
+    """SLSQP beats the direct joint mapping it starts from by at least 3 % of the cost (measured:
+    4-27 % on this grasp), and from a start perturbed by up to 12.5 % of each joint's range around
+    its result it comes back to the same cost (measured: equal to 4 decimals for every hand)."""
     human, q_h = _human_grasp()
     robot = hand_model(name)
-    res = map_grasp(human, q_h, robot, finger_assignment(robot, {"index": 5, "middle": 9}))
-    assert res.cost <= res.cost_start + 1e-9
+    fm = finger_assignment(robot, {"index": 5, "middle": 9})
+    ref = map_grasp(human, q_h, robot, fm)
+    assert ref.cost < 0.97 * ref.cost_start, (ref.cost, ref.cost_start)
+    lo, hi = (torch.as_tensor(x, dtype=torch.float64) for x in (robot.lower, robot.upper))
+    noise = torch.rand(ref.q.shape, generator=torch.Generator().manual_seed(0), dtype=torch.float64) - 0.5
+    res = map_grasp(human, q_h, robot, fm, start=(ref.q + 0.25 * (hi - lo) * noise).clamp(lo, hi))
+    assert abs(res.cost - ref.cost) < 0.01 * ref.cost, (res.cost, ref.cost)
+    assert res.cost_start - res.cost >= 0.9 * (res.cost_start - ref.cost)
     q = res.q[0].numpy()
     assert np.all(q >= np.asarray(robot.lower) - 1e-9) and np.all(q <= np.asarray(robot.upper) + 1e-9)
-    assert res.evaluations >= 2
 
 
 def test_task_term_pulls_fingertips_towards_the_human_ones():

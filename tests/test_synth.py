@@ -12,8 +12,8 @@ import pytest
 import torch
 
 from conftest import ROOT, hand_model
-from dexfg_framework.synth.losses import LossWeights, grasp_losses
-from dexfg_framework.synth.target import GraspTarget
+from dexfg_framework.optim.losses import LossWeights, grasp_losses
+from dexfg_framework.optim.target import GraspTarget
 
 DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
 
@@ -114,9 +114,15 @@ def mug_synth():
 def test_short_optimisation_lowers_loss_and_penetration_on_the_mug(mug_synth):
     rec = mug_synth.synthesize_one(0)
     assert rec["losses"]["total"] < rec["loss_start"]
-    assert rec["convergence_step"] <= 40
+    # the record's loss curve ends at its final loss, and its convergence step is the first step
+    # from which the curve stays within 1 % of that value (recomputed here, independently)
+    curve = np.asarray(rec["loss_curve"])
+    assert len(curve) == 41 and abs(curve[-1] - rec["losses"]["total"]) <= 1e-3 * abs(rec["losses"]["total"])
+    within = np.abs(curve - curve[-1]) <= 0.01 * abs(curve[-1])
+    expected = next(k for k in range(len(curve)) if within[k:].all())
+    assert rec["convergence_step"] == expected
     # against the mapping init, placed as is
-    from dexfg_framework.synth.target import make_target
+    from dexfg_framework.optim.target import make_target
 
     q0, _ = mug_synth.initial_grasp()
     tgt = make_target(mug_synth.maps, mug_synth.demo.object, mug_synth.finger_map)
@@ -128,7 +134,7 @@ def test_short_optimisation_lowers_loss_and_penetration_on_the_mug(mug_synth):
 
 def test_refinement_removes_penetration(mug_synth):
     from dexfg_framework.sim.refine import refine_grasp
-    from dexfg_framework.synth.target import make_target
+    from dexfg_framework.optim.target import make_target
 
     q0, _ = mug_synth.initial_grasp()
     tgt = make_target(mug_synth.maps, mug_synth.demo.object, mug_synth.finger_map)

@@ -108,6 +108,7 @@ def cmd_show(args) -> int:
 
 
 def cmd_check(args) -> int:
-    from dexfg_framework.objects.checks import check_category
+    from dexfg_framework.registry import get_registry
+    from dexfg_framework.registry.category_checks import check_category
 
-    return report_check(args.path, check_category(args.path))
+    return report_check(args.path, check_category(args.path, get_registry()))

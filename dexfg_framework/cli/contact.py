@@ -107,9 +107,10 @@ def cmd_author(args) -> int:
     from dexfg_framework.contact.author import AuthorConfig, author_grasp, wrist_to_pose
     from dexfg_framework.contact.demo import load_demo, save_demo
     from dexfg_framework.errors import DexfgError
+    from dexfg_framework.registry import get_registry
     from dexfg_framework.specs.demo import WristPose
 
-    start = load_demo(args.start)
+    start = load_demo(args.start, get_registry())
     if start.hand_model is None:
         raise DexfgError(f"{args.start}: authoring needs a registered demonstrator hand, not a hand mesh")
     if not start.spec.targets:
@@ -136,7 +137,7 @@ def cmd_author(args) -> int:
         from dexfg_framework.contact.extract import extract_contact
         from dexfg_framework.contact.render import render_contact
 
-        demo = load_demo(out)
+        demo = load_demo(out, get_registry())
         maps = extract_contact(demo.object, demo.hand)
         render_contact(maps, demo.object, demo.hand, args.render, title=f"{demo.object.name}: {spec.description}")
         print(f"wrote {args.render}")
@@ -145,12 +146,13 @@ def cmd_author(args) -> int:
 
 def cmd_show(args) -> int:
     from dexfg_framework.contact.demo import load_demo
+    from dexfg_framework.registry import get_registry
     from dexfg_framework.contact.render import render_grasp_views
     from dexfg_framework.errors import DexfgError
 
     if not args.out.lower().endswith(".png"):
         raise DexfgError(f"--out {args.out!r}: name the picture *.png")
-    demo = load_demo(args.demo)
+    demo = load_demo(args.demo, get_registry())
     render_grasp_views(demo.object, demo.hand, args.out,
                        title=f"{demo.object.name}, {demo.spec.description or demo.spec.intent}")
     print(f"wrote {args.out}")

@@ -28,6 +28,8 @@ def add_parser(sub) -> None:
     s.add_argument("--render", action="store_true", help="a PNG per object under OUT/renders/")
     s.add_argument("--out", required=True, help="dataset folder (created, or resumed)")
     s.add_argument("--threads", type=int_at_least(1), default=None)
+    s.add_argument("--device", default="cpu",
+                   help="where the optimisation runs: cpu (default), cuda or cuda:N (mapping and MuJoCo stay on the CPU)")
     s.set_defaults(func=cmd_synth)
 
     d = sub.add_parser("dataset", help="inspect grasp datasets")
@@ -46,13 +48,14 @@ def cmd_synth(args) -> int:
 
     from dexfg_framework.cli.common import registry
     from dexfg_framework.synth.dataset import WriterLock, check_output_folder
-    from dexfg_framework.synth.pipeline import config_with, instance_list, synthesize
+    from dexfg_framework.synth.pipeline import config_with, instance_list, resolve_device, synthesize
 
     cfg = config_with(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
                       seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
                       refine_mode=args.refine_mode)
     # --out first: a file, an uncreatable path, another run's dataset or a second writer is refused
     # before the registry, the hand and the category are loaded
+    device = resolve_device(args.device)
     check_output_folder(args.out, {"category": args.category, "config_hash": cfg.hash()})
     lock = WriterLock(args.out).acquire()
     try:
@@ -80,7 +83,7 @@ def cmd_synth(args) -> int:
         bar["b"].refresh()
 
     ds = synthesize(args.hand, cat.name, args.out, idx, cfg, render=args.render, registry=reg, progress=progress,
-                    lock=lock)
+                    lock=lock, device=device)
     if bar["b"] is not None:
         bar["b"].close()
     s = ds.summary()

@@ -4,6 +4,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -14,6 +15,12 @@ from dexfg_framework.errors import DexfgError, SpecError
 from dexfg_framework.specs.demo import DemoSpec
 from dexfg_framework.specs.load import load_spec, read_yaml, yaml_line
 
+if TYPE_CHECKING:  # types only: the registry is wired in above this layer
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.objects.category import Category
+    from dexfg_framework.objects.mesh import ObjectMesh
+    from dexfg_framework.registry.manager import Registry
+
 
 @dataclass
 class Demo:
@@ -21,10 +28,10 @@ class Demo:
 
     spec: DemoSpec
     path: Path
-    category: object
-    object: object  # ObjectMesh
+    category: Category
+    object: ObjectMesh
     hand: PosedHand
-    hand_model: object | None = None  # HandModel when the demo uses a registered hand
+    hand_model: HandModel | None = None  # when the demo uses a registered hand
     q: torch.Tensor | None = None  # (1, Ja) of hand_model
     wrist: torch.Tensor | None = None  # (1, 4, 4) palm frame in the object frame
 
@@ -49,20 +56,18 @@ def demo_joint_values(model, spec: DemoSpec, path: Path, text: str | None = None
     return model.from_canonical(dict(spec.joints), torch.float64)
 
 
-def load_demo(path: Path | str, registry=None, category=None) -> Demo:
+def load_demo(path: Path | str, registry: Registry, category: Category | None = None) -> Demo:
     """Load and validate a demonstration file against the registry's categories and hands.
 
     ``category`` (a Category) overrides the registry lookup of the demo's category, e.g. to check
     a folder that is not installed.
     """
-    from dexfg_framework.hands.model import HandModel
     from dexfg_framework.objects.mesh import ObjectMesh, load_mesh_file
-    from dexfg_framework.registry import get_registry
 
     path = Path(path)
     spec = load_spec(path, DemoSpec)
     _, text = read_yaml(path)
-    reg = registry or get_registry()
+    reg = registry
     if category is None:
         category = reg.category(spec.category)
     elif category.name != spec.category:
@@ -78,7 +83,7 @@ def load_demo(path: Path | str, registry=None, category=None) -> Demo:
             raise SpecError(f"{path}: line {yaml_line(text, ('instance',))} instance: {e}") from None
     if spec.hand_mesh is not None:
         return Demo(spec, path, category, obj, PosedHand.from_mesh_file(path.parent / spec.hand_mesh))
-    model = HandModel(reg.hand(spec.hand))
+    model = reg.hand_model(spec.hand)
     q = demo_joint_values(model, spec, path, text)
     w = spec.wrist
     wrist = torch.as_tensor(np.r_[w.position, w.quaternion_wxyz], dtype=torch.float64)[None]

@@ -1,7 +1,7 @@
 """Every metric of the paper's evaluation for one grasp, and a dataset evaluated in parallel.
 
 Per grasp (the refined grasp when the record has one, else the optimised one): SR and OD in MuJoCo
-(:mod:`~dexfg_framework.evaluate.protocol`), eps-quality (:mod:`~dexfg_framework.evaluate.quality`),
+(:mod:`~dexfg_framework.evaluate.protocol`), eps-quality (:mod:`~dexfg_framework.contact.quality`),
 hand rotation distance 2 arccos |<p, q>| to the demonstration's palm orientation, penetration and
 self-penetration depth and volume (:mod:`~dexfg_framework.evaluate.penetration`), and functionality
 precision / recall: the object samples the grasp touches (hand within ``contact_distance``) against
@@ -20,17 +20,18 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 import torch
 
+from dexfg_framework.contact import quality
 from dexfg_framework.evaluate.protocol import SimProtocol
 
 
 @dataclass(frozen=True)
 class EvalConfig:
     protocol: SimProtocol = field(default_factory=SimProtocol)
-    mu: float = 0.5  # friction of the eps-quality cones
-    cone_edges: int = 8
-    eps_contact_distance: float = 0.002  # m: object samples this close to the hand are contacts
-    eps_cluster: float = 0.01  # m: contacts merged on this grid
-    eps_points: int = 8192  # object surface samples for eps-quality
+    mu: float = quality.QualitySettings.mu  # friction of the eps-quality cones
+    cone_edges: int = quality.QualitySettings.cone_edges
+    eps_contact_distance: float = quality.QualitySettings.contact_distance  # m: samples this close are contacts
+    eps_cluster: float = quality.QualitySettings.cluster  # m: contacts merged on this grid
+    eps_points: int = quality.QualitySettings.points  # object surface samples for eps-quality
     contact_distance: float = 0.005  # m: functionality contact (the demonstration's, ContactParams)
     voxel: float = 0.0025  # m: the paper's 0.25 cm voxels
     simulate: bool = True
@@ -40,6 +41,10 @@ class EvalConfig:
 
     def hash(self) -> str:
         return hashlib.sha256(json.dumps(self.as_dict(), sort_keys=True).encode()).hexdigest()[:16]
+
+    def quality_settings(self) -> quality.QualitySettings:
+        return quality.QualitySettings(self.mu, self.cone_edges, self.eps_contact_distance, self.eps_cluster,
+                                       self.eps_points)
 
 
 def hand_rotation_distance(q1, q2) -> float:
@@ -61,17 +66,9 @@ def functionality(touched: np.ndarray, demo: np.ndarray) -> tuple[float, float]:
     return float(precision), float(recall)
 
 
-@torch.no_grad()
 def grasp_quality(model, q: torch.Tensor, wrist: torch.Tensor, obj, cfg: EvalConfig = EvalConfig()) -> dict:
     """eps-quality of grasp (1, Ja) ``q`` at (1, 4, 4) ``wrist`` on ``obj`` and its number of contacts."""
-    from dexfg_framework.evaluate.quality import grasp_epsilon
-
-    P, N = obj.sample_surface(cfg.eps_points, seed=7)
-    T = model.forward_kinematics(q.double(), wrist.double())
-    d = model.signed_distance(T, torch.as_tensor(P, dtype=torch.float64)[None])[0].numpy()
-    eps, n = grasp_epsilon(P, N, d, np.asarray(obj.mesh.center_mass), cfg.eps_contact_distance, cfg.eps_cluster,
-                           cfg.mu, cfg.cone_edges)
-    return {"eps_quality": float(eps), "eps_contacts": int(n)}
+    return quality.grasp_quality(model, q, wrist, obj, cfg.quality_settings())
 
 
 def final_grasp(model, record: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, str]:

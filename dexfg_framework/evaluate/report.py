@@ -28,7 +28,7 @@ _FIELD = {"success_rate": "success", "object_displacement": "object_displacement
 
 def method_label(manifest: dict) -> str:
     """A short name for what made a dataset, from its manifest's config."""
-    from dexfg_framework.synth.losses import LossWeights
+    from dexfg_framework.optim.losses import LossWeights
     from dexfg_framework.synth.pipeline import LOSS_GROUPS
 
     cfg = manifest.get("config") or {}

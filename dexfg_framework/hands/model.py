@@ -57,6 +57,8 @@ class HandModel:
         self.description = description
         self.spec = description.spec
         self.name = description.name
+        #: identifies what the model computes (the hand's files, its surface sampling): key for caches
+        self.cache_key = f"{description.spec_hash()[:16]}:{seed}:{surface_points}"
         urdf = description.urdf
         self._xml = description.coupled_urdf_xml()
         with warnings.catch_warnings():
@@ -158,13 +160,6 @@ class HandModel:
     @classmethod
     def from_folder(cls, folder: str | Path, **kw) -> HandModel:
         return cls(load_hand_folder(folder), **kw)
-
-    @classmethod
-    def from_name(cls, name: str, registry=None, **kw) -> HandModel:
-        """Build the hand ``name`` from the plugin registry."""
-        from dexfg_framework.registry import get_registry
-
-        return cls((registry or get_registry()).hand(name), **kw)
 
     def _build_shape_tables(self) -> None:
         kinds: dict[str, list[int]] = {}

@@ -54,6 +54,9 @@ class Planner(ABC):
     name: ClassVar[str] = ""
     summary: ClassVar[str] = ""
     uses_demo: ClassVar[bool] = True  # False: demonstration-agnostic (uses only the object)
+    #: whether :meth:`plan` runs on the device of the problem's tensors (False: it is given CPU
+    #: tensors whatever ``--device`` says, e.g. an NLopt or NumPy-based planner)
+    follows_device: ClassVar[bool] = False
 
     def __init__(self, config):
         self.config = config

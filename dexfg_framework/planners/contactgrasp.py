@@ -13,8 +13,8 @@ from dataclasses import replace
 
 from dexfg_framework.planners.base import PlannedGrasp, Planner, PlanProblem
 from dexfg_framework.planners.graspit import GraspItPlanner
-from dexfg_framework.synth.losses import LossWeights
-from dexfg_framework.synth.optimize import optimize_grasp
+from dexfg_framework.optim.losses import LossWeights
+from dexfg_framework.optim.optimize import optimize_grasp
 
 UNIVERSAL_CONTACT = LossWeights(hand_map=0.0, lambda1=0.0, lambda2=0.0, anchor=0.0, lambda3=0.0, lambda4=0.0,
                                 lambda5=0.0)

@@ -4,12 +4,13 @@ from __future__ import annotations
 from dataclasses import replace
 
 from dexfg_framework.planners.base import PlannedGrasp, Planner, PlanProblem
-from dexfg_framework.synth.optimize import optimize_grasp
+from dexfg_framework.optim.optimize import optimize_grasp
 
 
 class DexFGPlanner(Planner):
     name = "dexfg"
     summary = "the paper's functional grasp optimisation (L_C + L_A + L_G + L_IP + L_SP, AdamW, seeds as a batch)"
+    follows_device = True
 
     def plan(self, problem: PlanProblem, n_grasps: int, seed: int) -> list[PlannedGrasp]:
         cfg = self.config.optim

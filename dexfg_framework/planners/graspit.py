@@ -22,6 +22,7 @@ import numpy as np
 import torch
 
 from dexfg_framework import canonical
+from dexfg_framework.contact.quality import grasp_quality
 from dexfg_framework.geometry.transforms import axis_angle_to_matrix
 from dexfg_framework.planners.base import PlannedGrasp, Planner, PlanProblem
 
@@ -182,8 +183,6 @@ class GraspItPlanner(Planner):
         return q, W, E
 
     def plan(self, problem: PlanProblem, n_grasps: int, seed: int) -> list[PlannedGrasp]:
-        from dexfg_framework.evaluate.metrics import grasp_quality
-
         q, W, E = self.sample(problem, n_grasps * self.anneal.chains_per_grasp, seed)
         eps = [grasp_quality(problem.model, q[i:i + 1], W[i:i + 1], problem.target.obj)["eps_quality"]
                for i in range(q.shape[0])]

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from dexfg_framework import hookimpl
+from dexfg_framework.plugin import hookimpl
 
 #: Where the built-in data lives: beside the package in a source checkout or editable install.
 REPO_ROOT = Path(__file__).resolve().parents[2]

@@ -12,13 +12,11 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-import pluggy
+from dexfg_framework.plugin import hookspec
 
 if TYPE_CHECKING:
     from importlib.resources.abc import Traversable
     from pathlib import Path
-
-hookspec = pluggy.HookspecMarker("dexfg")
 
 
 @hookspec

@@ -113,6 +113,15 @@ class Registry:
         """The hand ``name``; an unknown name lists what is installed and suggests the close match."""
         return self._lookup("hand", name, self.hands())
 
+    def hand_model(self, name: str):
+        """The :class:`~dexfg_framework.hands.model.HandModel` of hand ``name`` (built once per registry)."""
+        models = self._cache.setdefault("hand_models", {})
+        if name not in models:
+            from dexfg_framework.hands.model import HandModel
+
+            models[name] = HandModel(self.hand(name))
+        return models[name]
+
     def _load_classes(self, kind: str, hook_name: str, base: type) -> dict[str, type]:
         """name -> class from a hook that returns classes: non-subclasses of ``base`` (or ones without a
         ``name``) become problems, two different classes under one name an error."""

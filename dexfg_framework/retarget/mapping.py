@@ -88,11 +88,13 @@ def _rename_finger(joint: str, finger_map: dict[str, str]) -> str | None:
 
 
 def map_grasp(human, q_human: torch.Tensor, robot, finger_map: dict[str, str] | None = None,
-              cfg: MappingConfig = MappingConfig(), object_scale: float | None = None) -> MappingResult:
+              cfg: MappingConfig = MappingConfig(), object_scale: float | None = None,
+              start: torch.Tensor | None = None) -> MappingResult:
     """Map the human hand's (1, Jh) joints onto ``robot`` (HandModel); returns its (1, Ja) joints.
 
     ``object_scale`` (default the robot's ``object_scale``) scales the human task vectors, as the
-    robot grasps the object scaled by that factor.
+    robot grasps the object scaled by that factor. ``start``: (1, Ja) robot joints SLSQP starts
+    from (clamped to the limits); default the direct joint mapping.
     """
     import nlopt
 
@@ -162,7 +164,12 @@ def map_grasp(human, q_human: torch.Tensor, robot, finger_map: dict[str, str] | 
         return f
 
     # start: the direct joint mapping (each robot finger copies the human finger it plays), clamped
-    x0 = robot.from_canonical(_start_angles(human_canon, finger_map), dtype)[0].numpy().astype(np.float64)
+    if start is None:
+        x0 = robot.from_canonical(_start_angles(human_canon, finger_map), dtype)[0].numpy().astype(np.float64)
+    else:
+        x0 = start.detach().to(dtype).reshape(-1).cpu().numpy()
+        if x0.shape != lo.shape:
+            raise DexfgError(f"hand {robot.name!r}: start must have shape (1, {len(lo)}), got {tuple(start.shape)}")
     x0 = np.clip(x0, lo, hi)
     opt = nlopt.opt(nlopt.LD_SLSQP, len(x0))
     opt.set_lower_bounds(lo)

@@ -20,9 +20,9 @@ import torch
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.retarget.mapping import MappingConfig, finger_assignment, finger_contact_counts, map_grasp
 from dexfg_framework.sim.refine import RefineConfig
-from dexfg_framework.synth.losses import LossWeights
-from dexfg_framework.synth.optimize import OptimConfig
-from dexfg_framework.synth.target import make_target
+from dexfg_framework.optim.losses import LossWeights
+from dexfg_framework.optim.optimize import OptimConfig
+from dexfg_framework.optim.target import make_target
 
 Init = Literal["mapping", "mean", "direct", "fingertip"]
 
@@ -64,15 +64,16 @@ def _joints(model, q: torch.Tensor) -> tuple[dict, dict]:
 class Synthesizer:
     """Everything loaded once for one (hand, category) pair."""
 
-    def __init__(self, hand: str, category: str, config: SynthConfig = SynthConfig(), registry=None):
+    def __init__(self, hand: str, category: str, config: SynthConfig = SynthConfig(), registry=None,
+                 device: str | torch.device = "cpu"):
         from dexfg_framework.contact.demo import load_demo
         from dexfg_framework.contact.extract import extract_contact
-        from dexfg_framework.hands.model import HandModel
         from dexfg_framework.registry import get_registry
 
+        self.device = resolve_device(device)
         self.registry = registry or get_registry()
         self.cfg = config
-        self.model = HandModel.from_name(hand, self.registry)
+        self.model = self.registry.hand_model(hand)
         self.category = self.registry.category(category)
         paths = self.category.demo_paths()
         if not paths:
@@ -143,7 +144,7 @@ class Synthesizer:
     def synthesize_object(self, instance, render: str | Path | None = None) -> list[dict]:
         """``config.grasps`` grasp records for an instance, best first (``render``: PNG of the best)."""
         from dexfg_framework.planners.base import PlanProblem
-        from dexfg_framework.synth.losses import grasp_losses
+        from dexfg_framework.optim.losses import grasp_losses
 
         t0 = time.perf_counter()
         obj = self.category.instance(instance)
@@ -152,14 +153,16 @@ class Synthesizer:
         q0, map_info = self.initial_grasp()
         t_map = time.perf_counter()
         target = self.target_for(obj, maps)
+        on = self.device if self.planner().follows_device else torch.device("cpu")
         W0 = self.demo.wrist.clone().double()
         W0[:, :3, 3] *= self.scale
         if maps is not self.maps:  # carry the palm with the contact: shift by the contact centroid's move
             c_src = self.maps.object_points[self.maps.object_in_contact].mean(0)
             c_dst = maps.object_points[maps.object_in_contact].mean(0) if maps.object_in_contact.any() else c_src
             W0[0, :3, 3] += torch.as_tensor((c_dst - c_src) * self.scale)
-        problem = PlanProblem(self.model, target, q0.double(), W0, self.demo.hand_model, self.demo.q.double(),
-                              self.finger_map, self.scale, self.cfg)
+        target = target.to(on)
+        problem = PlanProblem(self.model, target, q0.double().to(on), W0.to(on), self.demo.hand_model,
+                              self.demo.q.double(), self.finger_map, self.scale, self.cfg)
         planned = self.planner().plan(problem, self.cfg.grasps, self.cfg.seed)
         t_opt = time.perf_counter()
         base = {"hand": self.model.name, "hand_spec_hash": self.model.description.spec_hash(),
@@ -188,7 +191,7 @@ class Synthesizer:
             if self.cfg.refine:
                 from dexfg_framework.sim.refine import refine_grasp
 
-                rr = refine_grasp(self.model, target.obj, q_opt, W_opt, self.cfg.refinement)
+                rr = refine_grasp(self.model, target.obj, q_opt.cpu(), W_opt.cpu(), self.cfg.refinement)
                 t_refine += rr.seconds
                 aq, fq = _joints(self.model, rr.q)
                 record["refined"] = {"q": aq, "q_full": fq, "wrist": _pose(rr.wrist),
@@ -202,7 +205,7 @@ class Synthesizer:
                 from dexfg_framework.contact.posed_hand import PosedHand
                 from dexfg_framework.contact.render import render_grasp_views
 
-                hand = PosedHand.from_model(self.model, q_final.double(), W_final.double())
+                hand = PosedHand.from_model(self.model, q_final.double().cpu(), W_final.double().cpu())
                 render_grasp_views(target.obj, hand, render, title=f"{self.model.name} ({self.cfg.planner}) on "
                                    f"{obj.name} ({'refined' if self.cfg.refine else 'optimised'})")
             records.append(record)
@@ -217,24 +220,43 @@ class Synthesizer:
         return records
 
 
+def resolve_device(device: str | torch.device) -> torch.device:
+    """``cpu``, ``cuda`` or ``cuda:N`` as a torch device; a clear error when it is not there."""
+    try:
+        dev = torch.device(device)
+    except (RuntimeError, TypeError):
+        raise DexfgError(f"--device {device!r}: not a torch device (use cpu, cuda or cuda:N)") from None
+    if dev.type == "cuda":
+        if not torch.cuda.is_available():
+            raise DexfgError(f"--device {device}: no CUDA device here (torch {torch.__version__}, "
+                             f"CUDA {'not built in' if torch.version.cuda is None else torch.version.cuda})")
+        if dev.index is not None and dev.index >= torch.cuda.device_count():
+            raise DexfgError(f"--device {device}: only {torch.cuda.device_count()} CUDA device(s)")
+    elif dev.type != "cpu":
+        raise DexfgError(f"--device {device}: DexFG runs on cpu or cuda")
+    return dev
+
+
 def synthesize(hand: str, category: str, out: str | Path, instances: list | None = None,
                config: SynthConfig = SynthConfig(), render: bool = False, registry=None,
-               progress: Callable[[int, int, str], None] | None = None, lock=None):
+               progress: Callable[[int, int, str], None] | None = None, lock=None,
+               device: str | torch.device = "cpu"):
     """Synthesise grasps for ``instances`` (default: every instance) into the dataset ``out``.
 
     ``out`` is checked and its writer lock taken before any setup work (a second writer, a file, an
     uncreatable path or another run's dataset is refused at once; ``lock``: a
     :class:`~dexfg_framework.synth.dataset.WriterLock` of ``out`` the caller already holds); a folder
-    this call created is removed again if setup fails. Resumes: instances already in the dataset are skipped. Returns
-    the GraspDataset (its lock released).
-    """
+    this call created is removed again if setup fails. Resumes: instances already in the dataset are
+    skipped. ``device``: where the optimisation runs (records agree across devices up to float
+    rounding; the mapping and MuJoCo refinement stay on the CPU). Returns the GraspDataset (its lock
+    released)."""
     from dexfg_framework import __version__
     from dexfg_framework.synth.dataset import GraspDataset, WriterLock, check_output_folder
 
     check_output_folder(out, {"category": category, "config_hash": config.hash()})
     lock = lock if lock is not None and lock.held else WriterLock(out).acquire()
     try:
-        syn = Synthesizer(hand, category, config, registry)
+        syn = Synthesizer(hand, category, config, registry, device)
         cat = syn.category
         idx = list(range(cat.n_instances)) if instances is None else [cat.index_of(i) for i in instances]
         names = [cat.instance_name(i) for i in idx]

@@ -76,7 +76,7 @@ def grasp_losses(model, q: torch.Tensor, wrist: torch.Tensor, target, init_q: to
 
     Args:
         model: the robot HandModel; q: (B, Ja); wrist: (B, 4, 4) palm-frame poses in the object frame.
-        target: a :class:`~dexfg_framework.synth.target.GraspTarget` for this hand and object.
+        target: a :class:`~dexfg_framework.optim.target.GraspTarget` for this hand and object.
         init_q, init_wrist: (B, Ja), (B, 4, 4) the initial grasp (gesture consistency).
     """
     T = model.forward_kinematics(q, wrist)

@@ -1,23 +1,23 @@
-"""``dexfg categories check``: every problem of a category folder, building every instance."""
+"""``dexfg categories check``: every problem of a category folder, building every instance,
+loading its demonstrations (against the registry's hands) and checking its training settings."""
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
 
+from dexfg_framework.contact.demo import load_demo
 from dexfg_framework.errors import DexfgError
+from dexfg_framework.objects.category import check_category_folder
+from dexfg_framework.registry.manager import Registry
+from dexfg_framework.shape.train import train_config_for
 
 #: Keypoints must lie this close to the surface, metres.
 KEYPOINT_TOLERANCE = 0.001
 
 
-def check_category(folder: Path | str) -> list[str]:
+def check_category(folder: Path | str, reg: Registry) -> list[str]:
     """All problems of a category folder (empty when valid): the spec, each instance, each demo."""
-    from dexfg_framework.contact.demo import load_demo
-    from dexfg_framework.objects.category import check_category_folder
-    from dexfg_framework.registry import get_registry
-
-    reg = get_registry()
     cat, problems = check_category_folder(folder, reg.generators())
     if cat is None:
         return problems
@@ -45,8 +45,6 @@ def check_category(folder: Path | str) -> list[str]:
         except DexfgError as e:
             problems.append(str(e))
     if cat.spec.shape_training:
-        from dexfg_framework.shape.train import train_config_for
-
         try:
             train_config_for(cat)
         except DexfgError as e:

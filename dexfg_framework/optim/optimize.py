@@ -14,7 +14,7 @@ import numpy as np
 import torch
 
 from dexfg_framework.geometry.transforms import axis_angle_to_matrix
-from dexfg_framework.synth.losses import LossWeights, grasp_losses
+from dexfg_framework.optim.losses import LossWeights, grasp_losses
 
 
 @dataclass(frozen=True)
@@ -62,20 +62,27 @@ class OptimResult:
 def optimize_grasp(model, target, q0: torch.Tensor, wrist0: torch.Tensor, cfg: OptimConfig = OptimConfig(),
                    seed: int = 0) -> OptimResult:
     """Optimise ``cfg.seeds`` perturbed copies of the (1, Ja) / (1, 4, 4) initial grasp together
-    (or, given (seeds, Ja) / (seeds, 4, 4), those starts as they are)."""
+    (or, given (seeds, Ja) / (seeds, 4, 4), those starts as they are).
+
+    Runs on the device and in the (floating) dtype of ``q0``; the seeds' jitter is drawn on the CPU
+    from ``seed``, so every device starts from the same grasps. The result's tensors stay on that
+    device; ``history``, ``loss_all`` and ``terms_all`` are NumPy (one transfer, at the end).
+    """
     t0 = time.perf_counter()
-    dtype = torch.float32
+    dtype = q0.dtype if q0.is_floating_point() else torch.float32
+    device = q0.device
     gen = torch.Generator().manual_seed(seed)
     B = cfg.seeds
-    lo, hi = (torch.as_tensor(x, dtype=dtype) for x in (model.lower, model.upper))
+    lo, hi = model.limits(dtype, device)
     q_init = model.clamp(q0.to(dtype)).expand(B, -1).clone()
-    W_init = wrist0.to(dtype).expand(B, -1, -1).clone()
+    W_init = wrist0.to(device=device, dtype=dtype).expand(B, -1, -1).clone()
     dq = torch.randn(B, q_init.shape[1], generator=gen) * cfg.jitter_joints
     dr = torch.randn(B, 3, generator=gen) * cfg.jitter_angle
     dt = torch.randn(B, 3, generator=gen) * cfg.jitter_position
     dq[0], dr[0], dt[0] = 0, 0, 0
     if q0.shape[0] == B > 1:  # one start per seed given (e.g. sampled grasps): no jitter
         dq.zero_(), dr.zero_(), dt.zero_()
+    dq, dr, dt = (x.to(device=device, dtype=dtype) for x in (dq, dr, dt))
     q = torch.maximum(torch.minimum(q_init + dq, hi), lo).requires_grad_()
     r = dr.clone().requires_grad_()
     t = (W_init[:, :3, 3] + dt).requires_grad_()
@@ -84,27 +91,28 @@ def optimize_grasp(model, target, q0: torch.Tensor, wrist0: torch.Tensor, cfg: O
                              {"params": [t], "lr": cfg.lr_translation}], weight_decay=cfg.weight_decay)
 
     def wrist_of(r, t):
-        W = torch.zeros(B, 4, 4, dtype=dtype)
+        W = torch.zeros(B, 4, 4, dtype=dtype, device=device)
         W[:, :3, :3] = R0 @ axis_angle_to_matrix(r)
         W[:, :3, 3] = t
         W[:, 3, 3] = 1.0
         return W
 
-    history = []
+    history = []  # (B,) per step, kept on the device: no host sync inside the loop
     for _ in range(cfg.steps):
         opt.zero_grad(set_to_none=True)
         terms = grasp_losses(model, q, wrist_of(r, t), target, q_init, W_init, cfg.weights)
         terms["total"].sum().backward()
-        history.append(terms["total"].detach().numpy().copy())
+        history.append(terms["total"].detach().clone())
         opt.step()
         with torch.no_grad():
             q.copy_(torch.maximum(torch.minimum(q, hi), lo))
     with torch.no_grad():
         W = wrist_of(r, t)
         terms = grasp_losses(model, q, W, target, q_init, W_init, cfg.weights)
-    history.append(terms["total"].numpy().copy())
-    best = int(terms["total"].argmin())
+    history.append(terms["total"])
+    terms_np = {k: v.detach().cpu().numpy().copy() for k, v in terms.items()}
+    best = int(terms_np["total"].argmin())
     return OptimResult(q[best:best + 1].detach().clone(), W[best:best + 1].clone(),
-                       {k: float(v[best]) for k, v in terms.items()}, float(terms["total"][best]), best,
-                       np.stack(history), time.perf_counter() - t0, q.detach().clone(), W.clone(),
-                       terms["total"].numpy().copy(), {k: v.numpy().copy() for k, v in terms.items()})
+                       {k: float(v[best]) for k, v in terms_np.items()}, float(terms_np["total"][best]), best,
+                       torch.stack(history).cpu().numpy(), time.perf_counter() - t0, q.detach().clone(), W.clone(),
+                       terms_np["total"].copy(), terms_np)

@@ -47,9 +47,20 @@ class GraspTarget:
     demo_separation: dict[tuple[int, int], float] = field(default_factory=dict)
     _index: dict = field(default_factory=dict, repr=False)
 
+    def to(self, device: torch.device | str) -> GraspTarget:
+        """This target with its tensors on ``device`` (moved once, not at every loss evaluation);
+        the SDF grid keeps one copy per device itself."""
+        device = torch.device(device)
+        if self.object_points.device == device:
+            return self
+        move = {k: v.to(device) for k, v in self.segment_regions.items()}
+        return GraspTarget(self.obj, self.object_points.to(device), self.object_contact.to(device), move,
+                           {k: v.to(device) for k, v in self.anchor_regions.items()}, dict(self.hand_segment_contact),
+                           self.sdf, dict(self.demo_separation))
+
     def segment_points(self, model) -> dict[int, torch.Tensor]:
         """Robot surface-sample indices of each segment that has a contact region (subsampled)."""
-        key = ("seg", id(model))
+        key = ("seg", model.cache_key)
         if key not in self._index:
             out = {}
             for s in self.segment_regions:
@@ -65,7 +76,7 @@ class GraspTarget:
         segments this hand has, (nR, REGION_SAMPLES, 3) region points, the (nS, nR) bool mask
         of matching pairs and the (nS, nR) demonstration's segment-to-region distances in cm (inf:
         unknown). Padding repeats samples, so minima are unchanged."""
-        key = ("pairs", id(model))
+        key = ("pairs", model.cache_key)
         if key not in self._index:
             segs = self.segment_points(model)
             if not segs:
@@ -84,7 +95,7 @@ class GraspTarget:
 
     def anchor_tensors(self, model):
         """(nA,) indices into the hand's anchors and (nA, REGION_SAMPLES, 3) their regions (padded)."""
-        key = ("anchors", id(model))
+        key = ("anchors", model.cache_key)
         if key not in self._index:
             names = [a for a in self.anchor_regions if a in model.anchor_names]
             if not names:
@@ -97,7 +108,7 @@ class GraspTarget:
         return self._index[key]
 
     def hand_segment_contact_index(self, model) -> list[tuple[torch.Tensor, float]]:
-        key = ("hand", id(model))
+        key = ("hand", model.cache_key)
         if key not in self._index:
             out = []
             for s, value in self.hand_segment_contact.items():

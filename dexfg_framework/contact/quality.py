@@ -5,10 +5,29 @@ are both dimensionless (unit-norm edge forces).
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
 import numpy as np
+import torch
 from scipy.spatial import ConvexHull, QhullError
 
 from dexfg_framework.errors import DexfgError
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.objects.mesh import ObjectMesh
+
+
+@dataclass(frozen=True)
+class QualitySettings:
+    """How a posed hand's eps-quality is measured (the evaluation's EvalConfig carries the same)."""
+
+    mu: float = 0.5  # friction of the cones
+    cone_edges: int = 8
+    contact_distance: float = 0.002  # m: object samples this close to the hand are contacts
+    cluster: float = 0.01  # m: contacts merged on this grid
+    points: int = 8192  # object surface samples
 
 
 def _np(x) -> np.ndarray:
@@ -151,3 +170,15 @@ def grasp_epsilon(object_points, object_normals, hand_distance, centre, contact_
         return 0.0, 0
     w = contact_wrenches(cp, -cn, centre, mu=mu, n_edges=n_edges, torque_length=torque_length)
     return epsilon_quality(w), len(cp)
+
+
+@torch.no_grad()
+def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: ObjectMesh,
+                  settings: QualitySettings = QualitySettings()) -> dict:
+    """eps-quality of grasp (1, Ja) ``q`` at (1, 4, 4) ``wrist`` on ``obj`` and its number of contacts."""
+    P, N = obj.sample_surface(settings.points, seed=7)
+    T = model.forward_kinematics(q.double(), wrist.double())
+    d = model.signed_distance(T, torch.as_tensor(P, dtype=torch.float64, device=T.device)[None])[0].cpu().numpy()
+    eps, n = grasp_epsilon(P, N, d, np.asarray(obj.mesh.center_mass), settings.contact_distance, settings.cluster,
+                           settings.mu, settings.cone_edges)
+    return {"eps_quality": float(eps), "eps_contacts": int(n)}

@@ -1,0 +1,1 @@
+"""The paper's grasp optimisation (step 5): targets, losses, the batched optimiser."""
