@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Set everything up on a fresh machine and run the test suite (slow tests excluded; see pyproject).
+# Set everything up on a fresh machine, type-check the package (mypy) and run the test suite (slow
+# tests excluded; see pyproject).
 #
 #   bash scripts/test.sh [PYTEST ARGS]            # the locked install (.venv): what CI runs
 #   bash scripts/test.sh --latest [PYTEST ARGS]   # the newest versions in range (.venv-latest):
@@ -16,4 +17,6 @@ else
   export DEXFG_INSTALL=locked
   bash scripts/setup_env.sh
 fi
+# the static checker first (settings: [tool.mypy] in pyproject.toml), then the tests
+"$DEXFG_VENV/bin/python" -m mypy
 "$DEXFG_VENV/bin/python" -m pytest -q "$@"

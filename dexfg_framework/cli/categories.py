@@ -68,7 +68,7 @@ def cmd_show(args) -> int:
     weights = {}
     for kind in cat.spec.weights:
         path = cat.weights_path(kind)
-        entry = {"file": str(path)}
+        entry: dict[str, object] = {"file": str(path)}
         if kind == "shape_model" and path is not None and path.is_file():
             from dexfg_framework.shape.model import ShapeModel
 
@@ -97,9 +97,9 @@ def cmd_show(args) -> int:
     s = info["shown_instance"]
     print(f"  {s['name']}: {s['extents_m']} m, {s['faces']} faces, watertight {s['watertight']}")
     for kind, w in weights.items():
-        made = f": `{w.get('command')}`, seed {w.get('seed')}, {w.get('steps')} steps, {w.get('train_seconds')} s " \
-               f"({w.get('threads')} threads, {w.get('made')})" if w.get("command") else ""
-        print(f"  weights.{kind}: {w['file']}{made}")
+        made_by = f": `{w.get('command')}`, seed {w.get('seed')}, {w.get('steps')} steps, {w.get('train_seconds')} s " \
+                  f"({w.get('threads')} threads, {w.get('made')})" if w.get("command") else ""
+        print(f"  weights.{kind}: {w['file']}{made_by}")
     if info["shape_training"]:
         print(f"  shape_training: {info['shape_training']}")
     if args.render:

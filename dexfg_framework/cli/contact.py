@@ -111,7 +111,7 @@ def cmd_author(args) -> int:
     from dexfg_framework.specs.demo import WristPose
 
     start = load_demo(args.start, get_registry())
-    if start.hand_model is None:
+    if start.hand_model is None or start.q is None or start.wrist is None:
         raise DexfgError(f"{args.start}: authoring needs a registered demonstrator hand, not a hand mesh")
     if not start.spec.targets:
         raise DexfgError(f"{args.start}: list targets (segment or anchor: region) to author a grasp")

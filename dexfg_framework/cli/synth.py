@@ -3,6 +3,10 @@ from __future__ import annotations
 
 import json
 import sys
+from typing import Any, TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from dexfg_framework.synth.dataset import LineProblem
 
 
 def add_parser(sub) -> None:
@@ -73,7 +77,7 @@ def cmd_synth(args) -> int:
         raise
     from tqdm import tqdm
 
-    bar = {"b": None}
+    bar: dict[str, Any] = {"b": None}
 
     def progress(done: int, total: int, name: str) -> None:
         if bar["b"] is None:
@@ -92,7 +96,7 @@ def cmd_synth(args) -> int:
     return 0
 
 
-def print_problem(problem) -> None:
+def print_problem(problem: LineProblem) -> None:
     """A damaged dataset line, reported on stderr as the reading goes."""
     print(f"dexfg: warning: {problem}", file=sys.stderr)
 

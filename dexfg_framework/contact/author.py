@@ -12,6 +12,8 @@ whole object (for meshes from files, which have no named regions).
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -20,6 +22,10 @@ import torch
 from dexfg_framework import canonical
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.geometry.transforms import axis_angle_to_matrix, matrix_to_quaternion, quaternion_to_matrix
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 
 @dataclass
@@ -73,7 +79,7 @@ def _target_points(model, key: str):
     raise DexfgError(f"target {key!r} is neither a canonical anchor nor a segment of hand {model.name!r}")
 
 
-def author_grasp(model, obj, targets: dict[str, str], q_start: torch.Tensor, wrist_start: torch.Tensor,
+def author_grasp(model: HandModel, obj: ObjectMesh, targets: dict[str, str], q_start: torch.Tensor, wrist_start: torch.Tensor,
                  cfg: AuthorConfig = AuthorConfig()) -> AuthorResult:
     """Optimise the demonstrator hand's pose so ``targets`` (segment/anchor -> region) touch the object.
 
@@ -115,8 +121,8 @@ def author_grasp(model, obj, targets: dict[str, str], q_start: torch.Tensor, wri
     # a cosine schedule damps Adam's overshoot as the hand settles onto the object
     schedule = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(cfg.steps, 1), eta_min=cfg.lr * 0.05)
     sdf = obj.sdf_grid(cfg.sdf_resolution)
-    X, _ = obj.sample_surface(cfg.object_points, cfg.seed + 11)
-    X = torch.as_tensor(X, dtype=dtype)[None].expand(B, -1, -1)
+    X_np, _ = obj.sample_surface(cfg.object_points, cfg.seed + 11)
+    X = torch.as_tensor(X_np, dtype=dtype)[None].expand(B, -1, -1)
     history = []
 
     def evaluate(q, r, t):

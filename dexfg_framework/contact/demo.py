@@ -17,6 +17,7 @@ from dexfg_framework.specs.load import load_spec, read_yaml, yaml_line
 
 if TYPE_CHECKING:  # types only: the registry is wired in above this layer
     from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.hands.model import HandModel
     from dexfg_framework.objects.category import Category
     from dexfg_framework.objects.mesh import ObjectMesh
     from dexfg_framework.registry.manager import Registry
@@ -35,8 +36,16 @@ class Demo:
     q: torch.Tensor | None = None  # (1, Ja) of hand_model
     wrist: torch.Tensor | None = None  # (1, 4, 4) palm frame in the object frame
 
+    def by_hand(self) -> tuple[HandModel, torch.Tensor, torch.Tensor]:
+        """The demonstrating HandModel, its (1, Ja) joints and (1, 4, 4) palm pose; an error for a
+        demonstration given as a hand mesh (it has no joints)."""
+        if self.hand_model is None or self.q is None or self.wrist is None:
+            raise DexfgError(f"{self.path}: this needs a demonstration by a registered hand (its joints), "
+                             "not a hand mesh")
+        return self.hand_model, self.q, self.wrist
 
-def demo_joint_values(model, spec: DemoSpec, path: Path, text: str | None = None) -> torch.Tensor:
+
+def demo_joint_values(model: HandModel, spec: DemoSpec, path: Path, text: str | None = None) -> torch.Tensor:
     """The demonstrator hand's (1, Ja) joints from the demo's canonical angles; out-of-limit is an error."""
     problems = []
     for name, value in spec.joints.items():
@@ -86,6 +95,8 @@ def load_demo(path: Path | str, registry: Registry, category: Category | None = 
     model = reg.hand_model(spec.hand)
     q = demo_joint_values(model, spec, path, text)
     w = spec.wrist
+    if w is None:
+        raise SpecError(f"{path}: wrist: a demonstration by hand {spec.hand!r} needs its wrist pose")
     wrist = torch.as_tensor(np.r_[w.position, w.quaternion_wxyz], dtype=torch.float64)[None]
     from dexfg_framework.geometry.transforms import as_transform
 
@@ -97,8 +108,9 @@ def save_demo(spec: DemoSpec, path: Path | str) -> Path:
     """Write a demonstration YAML atomically."""
     path = Path(path)
     data = spec.model_dump(exclude_none=True)
-    data["wrist"] = {"position": [round(x, 6) for x in spec.wrist.position],
-                     "quaternion_wxyz": [round(x, 6) for x in spec.wrist.quaternion_wxyz]}
+    if spec.wrist is not None:
+        data["wrist"] = {"position": [round(x, 6) for x in spec.wrist.position],
+                         "quaternion_wxyz": [round(x, 6) for x in spec.wrist.quaternion_wxyz]}
     data["joints"] = {k: round(v, 5) for k, v in spec.joints.items()}
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + f".{os.getpid()}.tmp")

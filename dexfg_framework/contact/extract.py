@@ -19,6 +19,8 @@ of a hand-sized scene), so ``contact_scale`` is 2 per cm = 200 per metre.
 """
 from __future__ import annotations
 
+from typing import Any, TYPE_CHECKING
+
 import json
 import os
 from dataclasses import dataclass, field
@@ -28,6 +30,10 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from dexfg_framework import canonical
+
+if TYPE_CHECKING:
+    from dexfg_framework.contact.posed_hand import PosedHand
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 
 @dataclass(frozen=True)
@@ -104,7 +110,7 @@ class ContactMaps:
     def save(self, path: Path | str) -> Path:
         """Write all arrays to an ``.npz`` (no pickles) atomically."""
         path = Path(path)
-        arrays = {k: v for k, v in self.__dict__.items() if isinstance(v, np.ndarray)}
+        arrays: dict[str, Any] = {k: v for k, v in self.__dict__.items() if isinstance(v, np.ndarray)}
         arrays["anchor_names"] = np.array(self.anchor_names, dtype="U40")
         arrays["params"] = np.array(json.dumps(self.params.__dict__))
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -122,7 +128,7 @@ class ContactMaps:
         return cls(**data, anchor_names=names, params=params)
 
 
-def extract_contact(obj, hand, params: ContactParams = ContactParams()) -> ContactMaps:
+def extract_contact(obj: ObjectMesh, hand: PosedHand, params: ContactParams = ContactParams()) -> ContactMaps:
     """Contact maps of a demonstration: ``obj`` an ObjectMesh, ``hand`` a PosedHand, same frame."""
     P, N = obj.sample_surface(params.n_object_points, params.seed)
     d_obj = np.maximum(hand.signed_distance(P), 0.0)

@@ -1,6 +1,8 @@
 """A demonstrator hand in one pose: the geometry contact extraction needs, from a HandModel or a mesh."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -11,6 +13,9 @@ import torch
 from dexfg_framework import canonical
 from dexfg_framework.errors import SpecError
 from dexfg_framework.geometry.sdf import mesh_signed_distance
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
 
 
 @dataclass
@@ -33,7 +38,7 @@ class PosedHand:
     triangle_segment: np.ndarray | None = None
 
     @classmethod
-    def from_model(cls, model, q: torch.Tensor, wrist) -> PosedHand:
+    def from_model(cls, model: HandModel, q: torch.Tensor, wrist) -> PosedHand:
         """A HandModel in configuration ``q`` (1, Ja) with palm-frame pose ``wrist``, float64."""
         q = q.double()
         with torch.no_grad():

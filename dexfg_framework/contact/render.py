@@ -7,12 +7,21 @@ colour of the segment touching them), each seen from the side the contact faces.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.spatial import cKDTree
 
 from dexfg_framework import canonical
 from dexfg_framework.viz import bounds, mesh_triangles, panel, save_figure
+
+if TYPE_CHECKING:
+    from dexfg_framework.contact.extract import ContactMaps
+    from dexfg_framework.contact.posed_hand import PosedHand
+    from dexfg_framework.objects.mesh import ObjectMesh
+    from dexfg_framework.contact.extract import ContactMaps
+    from dexfg_framework.contact.posed_hand import PosedHand
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 _OBJECT = (0.80, 0.80, 0.82)
 _UNLABELLED = (0.85, 0.85, 0.85)
@@ -48,7 +57,7 @@ def _hand_faces(hand):
     return hand.triangles, cols
 
 
-def render_contact(maps, obj, hand, out: str | Path, title: str = "", size: float = 4.0) -> Path:
+def render_contact(maps: ContactMaps, obj: ObjectMesh, hand: PosedHand, out: str | Path, title: str = "", size: float = 4.0) -> Path:
     """Render demo + contact map + knuckle-level map of ``maps`` (ContactMaps) to a PNG.
 
     With ``hand`` None (maps diffused to another instance, where no hand was posed) the
@@ -99,7 +108,7 @@ def render_contact(maps, obj, hand, out: str | Path, title: str = "", size: floa
     return save_figure(fig, out, dpi=100)
 
 
-def render_grasp_views(obj, hand, out: str | Path, title: str = "", size: float = 3.2,
+def render_grasp_views(obj: ObjectMesh, hand: PosedHand, out: str | Path, title: str = "", size: float = 3.2,
                        views: tuple[tuple[float, float], ...] = ((20, -90), (20, 0), (20, 90), (20, 180), (85, -90),
                                                                  (-60, -90))) -> Path:
     """Render the posed hand on the object from several (elevation, azimuth) cameras to one PNG.
@@ -134,7 +143,7 @@ def render_grasp_views(obj, hand, out: str | Path, title: str = "", size: float 
     return save_figure(fig, out, dpi=100)
 
 
-def render_knuckle_maps(items: list[tuple[str, object, object]], out: str | Path, title: str = "",
+def render_knuckle_maps(items: list[tuple[str, ContactMaps, ObjectMesh]], out: str | Path, title: str = "",
                         size: float = 3.2) -> Path:
     """Knuckle-level contact maps of several objects side by side, seen from one direction.
 
@@ -167,7 +176,7 @@ def render_knuckle_maps(items: list[tuple[str, object, object]], out: str | Path
     return save_figure(fig, out, dpi=100)
 
 
-def render_grasp_grid(items: list[tuple[str, object, object]], out: str | Path, title: str = "",
+def render_grasp_grid(items: list[tuple[str, ObjectMesh, PosedHand]], out: str | Path, title: str = "",
                       views: tuple[tuple[float, float], ...] = ((25, -60), (25, 120)), size: float = 2.6,
                       dpi: int = 80) -> Path:
     """Several grasps side by side (columns), each from the same ``views`` (rows).

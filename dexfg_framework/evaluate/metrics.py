@@ -10,6 +10,8 @@ have left out).
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import hashlib
 import json
 import math
@@ -22,6 +24,11 @@ import torch
 
 from dexfg_framework.contact import quality
 from dexfg_framework.evaluate.protocol import SimProtocol
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.objects.mesh import ObjectMesh
+    from dexfg_framework.registry.manager import Registry
 
 
 @dataclass(frozen=True)
@@ -66,12 +73,12 @@ def functionality(touched: np.ndarray, demo: np.ndarray) -> tuple[float, float]:
     return float(precision), float(recall)
 
 
-def grasp_quality(model, q: torch.Tensor, wrist: torch.Tensor, obj, cfg: EvalConfig = EvalConfig()) -> dict:
+def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: ObjectMesh, cfg: EvalConfig = EvalConfig()) -> dict:
     """eps-quality of grasp (1, Ja) ``q`` at (1, 4, 4) ``wrist`` on ``obj`` and its number of contacts."""
     return quality.grasp_quality(model, q, wrist, obj, cfg.quality_settings())
 
 
-def final_grasp(model, record: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, str]:
+def final_grasp(model: HandModel, record: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, str]:
     """A record's final grasp: (1, Ja) joints, (1, 4, 4) palm pose, (1, Ja) the servo command that
     holds it (a refined grasp's optimised joints), and which grasp it is."""
     from dexfg_framework.contact.author import pose_to_wrist
@@ -86,7 +93,7 @@ def final_grasp(model, record: dict) -> tuple[torch.Tensor, torch.Tensor, torch.
 class GraspEvaluator:
     """Evaluates the records of one (hand, category): loads the hand, the demo and diffusion once."""
 
-    def __init__(self, hand: str, category: str, cfg: EvalConfig = EvalConfig(), registry=None):
+    def __init__(self, hand: str, category: str, cfg: EvalConfig = EvalConfig(), registry: Registry | None = None):
         from dexfg_framework.synth.pipeline import Synthesizer
 
         self.cfg = cfg

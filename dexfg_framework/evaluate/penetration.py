@@ -5,12 +5,18 @@ bodies are negative, times the voxel volume. Metres inside; the reported values 
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from collections.abc import Callable, Iterator
 
 import numpy as np
 import torch
 
 from dexfg_framework.errors import DexfgError
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 #: Voxels per hand SDF evaluation (a (1, N, shapes, 3) tensor is built for each chunk).
 _HAND_CHUNK = 32_768
@@ -86,7 +92,7 @@ def _hand_sdf(model, T, per_link: bool = False) -> Callable[[np.ndarray], np.nda
 
 
 @torch.no_grad()
-def hand_object_penetration(model, q, wrist, obj, voxel: float = 0.0025) -> dict:
+def hand_object_penetration(model: HandModel, q, wrist, obj: ObjectMesh, voxel: float = 0.0025) -> dict:
     """How deep and how much the hand sinks into the object.
 
     Args:
@@ -113,7 +119,7 @@ def hand_object_penetration(model, q, wrist, obj, voxel: float = 0.0025) -> dict
 
 
 @torch.no_grad()
-def self_penetration(model, q, wrist=None, voxel: float = 0.0025) -> dict:
+def self_penetration(model: HandModel, q, wrist=None, voxel: float = 0.0025) -> dict:
     """How deep and how much links that may collide (``link_collision_allowed``) overlap.
 
     Args:

@@ -14,6 +14,8 @@ Every number is a field of :class:`SimProtocol` and recorded in each report.
 """
 from __future__ import annotations
 
+from typing import Any, TYPE_CHECKING
+
 import math
 from dataclasses import asdict, dataclass
 
@@ -21,6 +23,10 @@ import numpy as np
 import torch
 
 from dexfg_framework.sim.refine import _palm_pose, _set_palm, reset_hand
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 
 @dataclass(frozen=True)
@@ -48,7 +54,7 @@ class SimProtocol:
         return asdict(self)
 
 
-def squeeze_targets(model, q: np.ndarray, cfg: SimProtocol) -> np.ndarray:
+def squeeze_targets(model: HandModel, q: np.ndarray, cfg: SimProtocol) -> np.ndarray:
     """(Ja,) joints each flexion joint driven further towards the palm (towards ``closed``), clamped."""
     q_open = model.named_pose("open", torch.float64)[0].numpy()
     q_closed = model.named_pose("closed", torch.float64)[0].numpy()
@@ -91,7 +97,7 @@ def _rot(axis: int, angle: float) -> np.ndarray:
     return R
 
 
-def simulate_success(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: SimProtocol = SimProtocol(),
+def simulate_success(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torch.Tensor, cfg: SimProtocol = SimProtocol(),
                      q_command: torch.Tensor | None = None) -> dict:
     """Run the SR protocol on grasp (1, Ja) ``q`` at palm pose (1, 4, 4) ``wrist`` (object frame).
 
@@ -108,7 +114,8 @@ def simulate_success(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: SimP
     m, idx = build(model, obj, cfg, table_z)
     d, qc, W = _reset(m, idx, model, q, wrist, q_command)
     dt = cfg.timestep
-    out = {"success": False, "failed_phase": None, "max_drift_cm": 0.0, "max_tilt_deg": 0.0, "lifted_cm": 0.0}
+    out: dict[str, Any] = {"success": False, "failed_phase": None, "max_drift_cm": 0.0, "max_tilt_deg": 0.0,
+                           "lifted_cm": 0.0}
     z0 = _object_pose(d, idx)[0][2]
 
     def steps(seconds):
@@ -186,7 +193,7 @@ def simulate_success(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: SimP
     return out
 
 
-def object_displacement(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: SimProtocol = SimProtocol(),
+def object_displacement(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torch.Tensor, cfg: SimProtocol = SimProtocol(),
                         q_command: torch.Tensor | None = None) -> float:
     """Displacement (cm) of the object's centre of mass after ``od_seconds`` under gravity, the hand
     fixed at the grasp (servos holding ``q_command``, default ``q``)."""
@@ -200,7 +207,7 @@ def object_displacement(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: S
     return 100.0 * float(np.linalg.norm(d.xipos[idx.object_body] - c0))
 
 
-def build(model, obj, cfg: SimProtocol, table_z: float | None):
+def build(model: HandModel, obj: ObjectMesh, cfg: SimProtocol, table_z: float | None):
     from dexfg_framework.sim.scene import build_scene
 
     mass = cfg.object_density * abs(float(obj.mesh.volume))

@@ -76,7 +76,7 @@ class HandDescription:
 def load_hand_folder(folder: Path | str, source: str = "") -> HandDescription:
     """Load and validate a hand folder. Raises SpecError listing every problem found."""
     desc, problems = check_hand_folder(folder, source)
-    if problems:
+    if problems or desc is None:
         raise SpecError(f"{folder}: {len(problems)} problem(s):\n" + "\n".join(f"  {p}" for p in problems))
     return desc
 
@@ -152,7 +152,7 @@ def _cross_check(spec: HandSpec, anchors: AnchorFile, urdf: UrdfModel, hand_path
         # the palm frame must be rigid with the root, so a wrist pose fixes the whole base
         link = spec.palm_frame.link
         while link != urdf.root:
-            j = urdf.parent_joint(link)
+            j = urdf.joint_above(link)
             if j.type != "fixed":
                 problems.append(f"{_at(hand_path, hand_text, ('palm_frame', 'link'))} palm_frame.link: "
                                 f"{spec.palm_frame.link!r} moves with joint {j.name!r}; the palm frame must be "
@@ -182,8 +182,8 @@ def _cross_check(spec: HandSpec, anchors: AnchorFile, urdf: UrdfModel, hand_path
         elif joints[jname].type == "fixed":
             problems.append(f"{_at(hand_path, hand_text, ('joint_map', jname))} joint_map.{jname}: joint "
                             f"{jname!r} is fixed in {src}")
-    for i, (a, b) in enumerate(spec.self_collision_exclude):
-        for link in (a, b):
+    for i, pair in enumerate(spec.self_collision_exclude):
+        for link in pair:
             if link not in links:
                 problems.append(link_problem(hand_path, hand_text, ("self_collision_exclude", i), link))
     present = set()

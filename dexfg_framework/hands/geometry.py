@@ -100,7 +100,7 @@ def _load_mesh(g: Geometry, link: str, source) -> trimesh.Trimesh:
     ext = float(mesh.extents.max())
     if ext > _MAX_LINK_EXTENT:
         raise SpecError(
-            f"{source}: line {g.line} link {link!r}: mesh {g.mesh_path.name} is {ext:.3g} units across, too big "
+            f"{source}: line {g.line} link {link!r}: mesh {g.mesh_path.name if g.mesh_path else '?'} is {ext:.3g} units across, too big "
             f"for a hand link in metres; it looks like millimetres: add scale=\"0.001 0.001 0.001\"")
     return mesh
 
@@ -150,7 +150,7 @@ def build_shapes(urdf: UrdfModel) -> list[CollisionShape]:
 def link_mesh(shapes: list[CollisionShape], link: str) -> trimesh.Trimesh | None:
     """The union (as one concatenated mesh) of a link's shapes, in the link frame."""
     parts = [s.mesh.copy().apply_transform(s.T_link_shape) for s in shapes if s.link == link]
-    return trimesh.util.concatenate(parts) if parts else None
+    return trimesh.util.concatenate(parts) if parts else None  # type: ignore[return-value]  # list in -> Trimesh
 
 
 def link_signed_distance_np(shapes: list[CollisionShape], link: str, p_link: np.ndarray) -> np.ndarray:

@@ -92,7 +92,7 @@ class HandModel:
         T = make_transform(pf.xyz, pf.rpy)
         link = pf.link
         while link != urdf.root:
-            j = urdf.parent_joint(link)
+            j = urdf.joint_above(link)
             T = j.T_parent_child @ T
             link = j.parent
         self.T_root_palm = T
@@ -176,7 +176,7 @@ class HandModel:
         self._shape_link = np.array([self._link_index[s.link] for s in ordered], dtype=np.int64)
         self._shape_T = np.stack([s.T_link_shape for s in ordered]) if ordered else np.zeros((0, 4, 4))
         self._shape_params = [s.params for s in ordered]
-        self._mesh_grids = [s.grid for s in ordered if s.kind == "mesh"]
+        self._mesh_grids = [s.grid for s in ordered if s.kind == "mesh" and s.grid is not None]
         self._self_mask = self._self_collision_mask(len(ordered))
 
     def _self_collision_mask(self, n_shapes: int) -> np.ndarray:

@@ -6,6 +6,8 @@ viewer in the first panel, thumb side in the second, from the fingertips in the 
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from pathlib import Path
 
 import numpy as np
@@ -16,27 +18,32 @@ from dexfg_framework import canonical
 from dexfg_framework.hands.geometry import render_mesh
 from dexfg_framework.viz import bounds, panel, save_figure, to_plot
 
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
+
 _UNLABELLED = (0.85, 0.85, 0.85)
 
 
-def hand_triangles(model, q: torch.Tensor, wrist=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def hand_triangles(model: HandModel, q: torch.Tensor, wrist=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """World triangles (F, 3, 3), RGB colours (F, 3) and canonical segment indices (F,; -1 none)
     of a hand in configuration ``q`` (1, Ja)."""
     with torch.no_grad():
         T = model.forward_kinematics(q.double(), wrist).numpy()[0]
-    tris, cols, segs = [], [], []
+    tris: list[np.ndarray] = []
+    cols: list[np.ndarray] = []
+    segs: list[np.ndarray] = []
     for s in model.shapes:
         m = render_mesh(s)
         Tw = T[model.link_names.index(s.link)] @ s.T_link_shape
         v = m.vertices @ Tw[:3, :3].T + Tw[:3, 3]
         tris.append(v[m.faces])
-        seg = model.spec.segments.get(s.link)
-        cols.append(np.tile(canonical.SEGMENT_COLORS.get(seg, _UNLABELLED), (len(m.faces), 1)))
+        seg = model.spec.segments.get(s.link) or ""
+        cols.append(np.tile(np.asarray(canonical.SEGMENT_COLORS.get(seg, _UNLABELLED)), (len(m.faces), 1)))
         segs.append(np.full(len(m.faces), canonical.SEGMENT_INDEX.get(seg, -1)))
     return np.concatenate(tris), np.concatenate(cols), np.concatenate(segs)
 
 
-def render_hand(model, q: torch.Tensor, out: str | Path, title: str | None = None,
+def render_hand(model: HandModel, q: torch.Tensor, out: str | Path, title: str | None = None,
                 show_anchors: bool = True, size: float = 4.0) -> Path:
     """Render a hand in configuration ``q`` (1, Ja) to a PNG with three views; returns the path."""
     import matplotlib
@@ -70,7 +77,7 @@ def render_hand(model, q: torch.Tensor, out: str | Path, title: str | None = Non
     fig.subplots_adjust(left=0, right=1, top=0.9, bottom=0.12, wspace=0)
     return save_figure(fig, out, dpi=100)
 
-def render_canonical_hand(model, out: str | Path, size: float = 5.0) -> Path:
+def render_canonical_hand(model: HandModel, out: str | Path, size: float = 5.0) -> Path:
     """The canonical hand picture: segments in colour, every anchor labelled (palm and back views)."""
     import matplotlib
 

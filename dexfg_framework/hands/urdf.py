@@ -75,6 +75,13 @@ class UrdfModel:
                 return j
         return None
 
+    def joint_above(self, link: str) -> JointInfo:
+        """The joint whose child is ``link`` (which must not be the root)."""
+        j = self.parent_joint(link)
+        if j is None:
+            raise SpecError(f"{self.source}: link {link!r} has no parent joint (the root is {self.root!r})")
+        return j
+
 
 def rpy_to_matrix(rpy: tuple[float, float, float]) -> np.ndarray:
     """URDF roll-pitch-yaw (fixed axes x, y, z) -> (3, 3) rotation: R = Rz(y) Ry(p) Rx(r)."""
@@ -229,12 +236,13 @@ def parse_urdf(xml: str, source: Path, base_dir: Path | None = None) -> UrdfMode
         parent = parent_el.get("link") if parent_el is not None else None
         child = child_el.get("link") if child_el is not None else None
         for role, link in (("parent", parent), ("child", child)):
-            if link not in link_lines:
+            if link is None or link not in link_lines:
                 raise SpecError(f"{where}: {role} link {link!r} is not a <link> of this file")
+        assert parent is not None and child is not None and jtype is not None  # checked just above
         if child in children:
             raise SpecError(f"{where}: link {child!r} has two parent joints")
         children.add(child)
-        axis = (1.0, 0.0, 0.0)
+        axis: tuple[float, ...] = (1.0, 0.0, 0.0)
         if jtype != "fixed":
             ax = j_el.find("axis")
             axis = _floats(ax.get("xyz"), 3, "axis xyz", where) if ax is not None else (1.0, 0.0, 0.0)
@@ -260,7 +268,7 @@ def parse_urdf(xml: str, source: Path, base_dir: Path | None = None) -> UrdfMode
             mult = _floats(m_el.get("multiplier", "1"), 1, "mimic multiplier", where)[0]
             off = _floats(m_el.get("offset", "0"), 1, "mimic offset", where)[0]
             mimic = (leader, mult, off)
-        joints[name] = JointInfo(name, jtype, parent, child, axis, _origin(j_el, where), lower, upper,
+        joints[name] = JointInfo(name, jtype, parent, child, (axis[0], axis[1], axis[2]), _origin(j_el, where), lower, upper,
                                  effort, mimic, j_el.sourceline)
     for j in joints.values():
         if j.mimic is not None and (j.mimic[0] not in joints or joints[j.mimic[0]].type == "fixed"):

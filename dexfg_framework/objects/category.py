@@ -93,9 +93,9 @@ class Category:
         return self.instance(0)
 
     def _build(self, i: int) -> ObjectMesh:
-        n_gen = self.spec.generator.count if self.spec.generator else 0
-        if i < n_gen:
-            g = self.spec.generator
+        g = self.spec.generator
+        n_gen = g.count if g else 0
+        if g is not None and self.generator is not None and i < n_gen:
             obj = self.generator.generate(i, g.seed, g.overrides)
             return ObjectMesh(self.instance_name(i), obj.mesh, self.name, i,
                               {k: np.asarray(v, dtype=float) for k, v in obj.keypoints.items()},
@@ -103,7 +103,7 @@ class Category:
         m = self.spec.meshes[i - n_gen]
         where = f"{self.folder / CATEGORY_FILE} meshes[{i - n_gen}].file"
         mesh, warnings = load_mesh_file(self.folder / m.file, m.scale, where)
-        regions = {name: Region(name, tuple(Volume(v.kind, tuple(v.a), tuple(v.b), v.radius, tuple(v.rpy))
+        regions = {name: Region(name, tuple(Volume(v.kind, tuple(v.a), tuple(v.b), v.radius, (v.rpy[0], v.rpy[1], v.rpy[2]))
                                             for v in vols)) for name, vols in m.regions.items()}
         return ObjectMesh(m.name, mesh, self.name, i, {k: np.asarray(v, dtype=float) for k, v in m.keypoints.items()},
                           regions, {}, warnings)
@@ -146,10 +146,10 @@ def check_category_folder(folder: Path | str, generators: dict[str, type], sourc
                     if name not in have:
                         problems.append(f"{at(field_name, k)} {field_name}[{k}]: generator {gen.name!r} has no "
                                         f"{what} {name!r} (it has {', '.join(have)})")
-            for k in spec.generator.overrides:
-                if k not in gen.params:
-                    problems.append(f"{at('generator', 'overrides', k)} generator.overrides.{k}: generator "
-                                    f"{gen.name!r} has no parameter {k!r}")
+            for override in spec.generator.overrides:
+                if override not in gen.params:
+                    problems.append(f"{at('generator', 'overrides', override)} generator.overrides.{override}: "
+                                    f"generator {gen.name!r} has no parameter {override!r}")
     for k, m in enumerate(spec.meshes):
         if not (folder / m.file).is_file():
             problems.append(f"{at('meshes', k, 'file')} meshes[{k}].file: {m.file!r} not found in {folder}")

@@ -67,7 +67,8 @@ class Volume:
 
 
 def box_region(center, half, rpy=(0.0, 0.0, 0.0)) -> Volume:
-    return Volume("box", tuple(map(float, center)), tuple(map(float, half)), rpy=tuple(map(float, rpy)))
+    r, p, y = map(float, rpy)
+    return Volume("box", tuple(map(float, center)), tuple(map(float, half)), rpy=(r, p, y))
 
 
 def sphere_region(center, radius) -> Volume:

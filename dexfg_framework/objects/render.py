@@ -1,12 +1,17 @@
 """Pictures of objects: the mesh shaded, keypoints as labelled red balls, regions tinted."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from pathlib import Path
 
 import numpy as np
 import trimesh
 
 from dexfg_framework.viz import bounds, mesh_triangles, panel, save_figure
+
+if TYPE_CHECKING:
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 _REGION_COLOURS = [(0.95, 0.55, 0.15), (0.2, 0.6, 0.9), (0.3, 0.75, 0.3), (0.8, 0.3, 0.7), (0.9, 0.8, 0.2),
                    (0.5, 0.5, 0.9)]
@@ -22,7 +27,7 @@ def _object_triangles(obj) -> tuple[np.ndarray, np.ndarray]:
     return tris, cols
 
 
-def render_object(obj, out: str | Path, title: str | None = None, size: float = 4.0) -> Path:
+def render_object(obj: ObjectMesh, out: str | Path, title: str | None = None, size: float = 4.0) -> Path:
     """Render a generated object / ObjectMesh (``mesh``, ``keypoints``, ``regions``) from three sides."""
     import matplotlib
 

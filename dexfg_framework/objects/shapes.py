@@ -124,17 +124,17 @@ def loft_x(section: CrossSection, xs: Sequence[float], sy: Sequence[float], sz: 
     shifted by ``zc[i]`` along z; linear in between (a unit-size section, e.g. ``CrossSection.circle(0.5)``,
     gives an elliptical loft of widths ``sy`` x ``sz``). The ends are flat caps.
     """
-    xs, sy, sz = (np.asarray(v, dtype=np.float64) for v in (xs, sy, sz))
-    zc = np.zeros_like(xs) if zc is None else np.asarray(zc, dtype=np.float64)
-    n = len(xs)
-    if n < 2 or np.any(np.diff(xs) <= 0):
+    x_at, sy_at, sz_at = (np.asarray(v, dtype=np.float64) for v in (xs, sy, sz))
+    zc_at = np.zeros_like(x_at) if zc is None else np.asarray(zc, dtype=np.float64)
+    n = len(x_at)
+    if n < 2 or np.any(np.diff(x_at) <= 0):
         raise ValueError("loft_x needs >= 2 ascending stations")
     k = np.arange(n, dtype=np.float64)
 
     def warp(v: np.ndarray) -> np.ndarray:
         w = v[:, 2]
-        return np.stack([np.interp(w, k, xs), v[:, 0] * np.interp(w, k, sy),
-                         v[:, 1] * np.interp(w, k, sz) + np.interp(w, k, zc)], axis=1)
+        return np.stack([np.interp(w, k, x_at), v[:, 0] * np.interp(w, k, sy_at),
+                         v[:, 1] * np.interp(w, k, sz_at) + np.interp(w, k, zc_at)], axis=1)
 
     return section.extrude(float(n - 1), n_divisions=n - 2).warp_batch(warp)
 

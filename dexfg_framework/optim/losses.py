@@ -25,9 +25,15 @@ and contact map (sigmoid of 2d, d in cm). Every term can be switched off by a ze
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 
 import torch
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.optim.target import GraspTarget
 
 CM = 100.0  # metres -> centimetres
 
@@ -70,7 +76,7 @@ def contact_value(d_cm: torch.Tensor) -> torch.Tensor:
     return 1.0 - 2.0 * (torch.sigmoid(2.0 * d_cm) - 0.5)
 
 
-def grasp_losses(model, q: torch.Tensor, wrist: torch.Tensor, target, init_q: torch.Tensor,
+def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target: GraspTarget, init_q: torch.Tensor,
                  init_wrist: torch.Tensor, w: LossWeights = LossWeights()) -> dict[str, torch.Tensor]:
     """Every loss term, (B,) each, and their sum under ``total``.
 

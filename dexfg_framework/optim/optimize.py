@@ -7,6 +7,8 @@ translation, and a rotation increment (axis-angle) on the initial palm orientati
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import time
 from dataclasses import dataclass, field
 
@@ -15,6 +17,10 @@ import torch
 
 from dexfg_framework.geometry.transforms import axis_angle_to_matrix
 from dexfg_framework.optim.losses import LossWeights, grasp_losses
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.optim.target import GraspTarget
 
 
 @dataclass(frozen=True)
@@ -40,10 +46,10 @@ class OptimResult:
     best_seed: int
     history: np.ndarray  # (steps + 1, seeds) total loss per step
     seconds: float
-    q_all: torch.Tensor | None = None  # (seeds, Ja) every optimised grasp
-    wrist_all: torch.Tensor | None = None  # (seeds, 4, 4)
-    loss_all: np.ndarray | None = None  # (seeds,) their total losses
-    terms_all: dict[str, np.ndarray] | None = None  # every term, (seeds,) each
+    q_all: torch.Tensor  # (seeds, Ja) every optimised grasp
+    wrist_all: torch.Tensor  # (seeds, 4, 4)
+    loss_all: np.ndarray  # (seeds,) their total losses
+    terms_all: dict[str, np.ndarray]  # every term, (seeds,) each
 
     def ranked(self) -> list[int]:
         """Seed indices from the lowest final loss to the highest."""
@@ -59,7 +65,7 @@ class OptimResult:
         return int(bad[-1] + 1) if len(bad) else 0
 
 
-def optimize_grasp(model, target, q0: torch.Tensor, wrist0: torch.Tensor, cfg: OptimConfig = OptimConfig(),
+def optimize_grasp(model: HandModel, target: GraspTarget, q0: torch.Tensor, wrist0: torch.Tensor, cfg: OptimConfig = OptimConfig(),
                    seed: int = 0) -> OptimResult:
     """Optimise ``cfg.seeds`` perturbed copies of the (1, Ja) / (1, 4, 4) initial grasp together
     (or, given (seeds, Ja) / (seeds, 4, 4), those starts as they are).

@@ -10,12 +10,20 @@ scaled by the hand's object scale.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
 
 from dexfg_framework import canonical
+
+if TYPE_CHECKING:
+    from dexfg_framework.contact.extract import ContactMaps
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.objects.mesh import ObjectMesh
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 SEGMENT_SAMPLES = 48  # hand samples per segment in the pair-wise terms
 REGION_SAMPLES = 96  # object samples per contact region
@@ -36,13 +44,13 @@ def _rename(name: str, played_by: dict[str, str]) -> str | None:
 class GraspTarget:
     """Tensors of one (hand, object) optimisation problem; lengths in metres, object frame."""
 
-    obj: object  # the (scaled) ObjectMesh
+    obj: ObjectMesh  # scaled by the hand's object scale
     object_points: torch.Tensor  # (N, 3)
     object_contact: torch.Tensor  # (N,) Omega_O^
     segment_regions: dict[int, torch.Tensor]  # robot canonical segment -> (M, 3) its contact region
     anchor_regions: dict[str, torch.Tensor]  # anchor name -> (M, 3)
     hand_segment_contact: dict[int, float]  # segment -> mean demo hand contact Omega_M^
-    sdf: object  # SDFGrid of the object: differentiable (..., 3) -> (...)
+    sdf: Callable[[torch.Tensor], torch.Tensor]  # the object's SDF (an SDFGrid): (..., 3) -> (...), metres
     # (segment, region segment) -> how far the demonstrating hand's segment was from that region, cm
     demo_separation: dict[tuple[int, int], float] = field(default_factory=dict)
     _index: dict = field(default_factory=dict, repr=False)
@@ -58,7 +66,7 @@ class GraspTarget:
                            {k: v.to(device) for k, v in self.anchor_regions.items()}, dict(self.hand_segment_contact),
                            self.sdf, dict(self.demo_separation))
 
-    def segment_points(self, model) -> dict[int, torch.Tensor]:
+    def segment_points(self, model: HandModel) -> dict[int, torch.Tensor]:
         """Robot surface-sample indices of each segment that has a contact region (subsampled)."""
         key = ("seg", model.cache_key)
         if key not in self._index:
@@ -71,7 +79,7 @@ class GraspTarget:
             self._index[key] = out
         return self._index[key]
 
-    def pair_tensors(self, model):
+    def pair_tensors(self, model: HandModel):
         """Padded tensors for the pair-wise terms: (nS, SEGMENT_SAMPLES) hand-sample indices of the
         segments this hand has, (nR, REGION_SAMPLES, 3) region points, the (nS, nR) bool mask
         of matching pairs and the (nS, nR) demonstration's segment-to-region distances in cm (inf:
@@ -93,7 +101,7 @@ class GraspTarget:
                 self._index[key] = (idx, reg, same, sep)
         return self._index[key]
 
-    def anchor_tensors(self, model):
+    def anchor_tensors(self, model: HandModel):
         """(nA,) indices into the hand's anchors and (nA, REGION_SAMPLES, 3) their regions (padded)."""
         key = ("anchors", model.cache_key)
         if key not in self._index:
@@ -107,7 +115,7 @@ class GraspTarget:
                 self._index[key] = (idx, reg)
         return self._index[key]
 
-    def hand_segment_contact_index(self, model) -> list[tuple[torch.Tensor, float]]:
+    def hand_segment_contact_index(self, model: HandModel) -> list[tuple[torch.Tensor, float]]:
         key = ("hand", model.cache_key)
         if key not in self._index:
             out = []
@@ -119,7 +127,7 @@ class GraspTarget:
         return self._index[key]
 
 
-def make_target(maps, obj, finger_map: dict[str, str], scale: float = 1.0, sdf_resolution: int = 64,
+def make_target(maps: ContactMaps, obj: ObjectMesh, finger_map: dict[str, str], scale: float = 1.0, sdf_resolution: int = 64,
                 seed: int = 0) -> GraspTarget:
     """A GraspTarget from ContactMaps on ``obj`` for a hand whose fingers play ``finger_map``.
 
@@ -135,18 +143,18 @@ def make_target(maps, obj, finger_map: dict[str, str], scale: float = 1.0, sdf_r
     for i in np.flatnonzero(maps.object_in_contact & (maps.object_segment >= 0)):
         name = _rename(canonical.SEGMENTS[maps.object_segment[i]], played_by)
         if name is not None:
-            regions.setdefault(canonical.SEGMENT_INDEX[name], []).append(i)
+            regions.setdefault(canonical.SEGMENT_INDEX[name], []).append(int(i))
     anchors: dict[str, list[int]] = {}
     for i in np.flatnonzero(maps.object_anchor >= 0):
         name = _rename(maps.anchor_names[maps.object_anchor[i]], played_by)
         if name is not None:
-            anchors.setdefault(name, []).append(i)
+            anchors.setdefault(name, []).append(int(i))
 
     def pick(rows: list[int]) -> torch.Tensor:
-        rows = np.asarray(rows)
-        if len(rows) > REGION_SAMPLES:
-            rows = rng.choice(rows, REGION_SAMPLES, replace=False)
-        return torch.as_tensor(P[rows], dtype=torch.float32)
+        idx = np.asarray(rows)
+        if len(idx) > REGION_SAMPLES:
+            idx = rng.choice(idx, REGION_SAMPLES, replace=False)
+        return torch.as_tensor(P[idx], dtype=torch.float32)
 
     hand_contact = {}
     for name, value in maps.hand_contact_by_segment().items():

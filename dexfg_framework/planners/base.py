@@ -11,9 +11,14 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
-from typing import ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 import torch
+
+if TYPE_CHECKING:  # types only (the synthesis config is defined in the layer that runs planners)
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.optim.target import GraspTarget
+    from dexfg_framework.synth.pipeline import SynthConfig
 
 
 @dataclass
@@ -27,15 +32,15 @@ class PlanProblem:
         demonstrating HandModel and its (1, Jh) joints. finger_map: robot finger -> demo finger.
     """
 
-    model: object
-    target: object
+    model: HandModel
+    target: GraspTarget
     q_init: torch.Tensor
     wrist_init: torch.Tensor
-    human: object
+    human: HandModel
     q_human: torch.Tensor
     finger_map: dict[str, str]
     scale: float
-    config: object  # the SynthConfig
+    config: SynthConfig
 
 
 @dataclass
@@ -58,7 +63,7 @@ class Planner(ABC):
     #: tensors whatever ``--device`` says, e.g. an NLopt or NumPy-based planner)
     follows_device: ClassVar[bool] = False
 
-    def __init__(self, config):
+    def __init__(self, config: SynthConfig):
         self.config = config
 
     @abstractmethod

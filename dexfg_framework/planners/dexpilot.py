@@ -16,6 +16,8 @@ palm pose is the demonstration's, carried to the object; the object is never loo
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,6 +25,9 @@ import torch
 
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.planners.base import PlannedGrasp, Planner, PlanProblem
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
 
 
 @dataclass(frozen=True)
@@ -37,7 +42,7 @@ class DexPilotConfig:
     max_evaluations: int = 300
 
 
-def dexpilot_retarget(human, q_human: torch.Tensor, robot, finger_map: dict[str, str],
+def dexpilot_retarget(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_map: dict[str, str],
                       cfg: DexPilotConfig = DexPilotConfig()) -> tuple[torch.Tensor, dict]:
     """(1, Ja) robot joints retargeted from the human's (1, Jh) by DexPilot's cost, and figures."""
     import nlopt
@@ -69,12 +74,9 @@ def dexpilot_retarget(human, q_human: torch.Tensor, robot, finger_map: dict[str,
     for p in pairs:
         v = point(h_tip, p[1]) - point(h_tip, p[0])
         u = v / max(float(v.norm()), 1e-9)
-        if p in s1:
-            goals.append(u * cfg.eta1), weights.append(cfg.w_s1)
-        elif p in s2:
-            goals.append(u * cfg.eta2), weights.append(cfg.w_s2)
-        else:
-            goals.append(v * beta), weights.append(1.0)
+        goal, weight = (u * cfg.eta1, cfg.w_s1) if p in s1 else (u * cfg.eta2, cfg.w_s2) if p in s2 else (v * beta, 1.0)
+        goals.append(goal)
+        weights.append(weight)
     G = torch.stack(goals)
     Wt = torch.tensor(weights, dtype=dt)
     ia = torch.tensor([p[0] for p in pairs])
@@ -87,7 +89,7 @@ def dexpilot_retarget(human, q_human: torch.Tensor, robot, finger_map: dict[str,
         r = P[ib] - P[ia]
         return 0.5 * (Wt * (r - G).pow(2).sum(-1)).sum() + cfg.gamma * q.pow(2).sum()
 
-    best = {"f": np.inf, "x": None, "n": 0}
+    best: dict = {"f": np.inf, "x": None, "n": 0}
 
     def objective(x, grad):
         q = torch.tensor(x, dtype=dt, requires_grad=True)

@@ -15,6 +15,8 @@ a sphere around the object, approaching its centre, random roll. Nothing of the 
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import math
 from dataclasses import dataclass
 
@@ -25,6 +27,9 @@ from dexfg_framework import canonical
 from dexfg_framework.contact.quality import grasp_quality
 from dexfg_framework.geometry.transforms import axis_angle_to_matrix
 from dexfg_framework.planners.base import PlannedGrasp, Planner, PlanProblem
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
 
 CM = 100.0
 
@@ -45,7 +50,7 @@ class AnnealConfig:
     close_levels: int = 24
 
 
-def finger_groups(model) -> dict[str, np.ndarray]:
+def finger_groups(model: HandModel) -> dict[str, np.ndarray]:
     """finger -> (Ja,) bool mask of its actuated joints; joints of no finger go to ``hand``."""
     groups: dict[str, list[int]] = {}
     for k, j in enumerate(model.actuated_joint_names):
@@ -60,7 +65,7 @@ def finger_groups(model) -> dict[str, np.ndarray]:
     return out
 
 
-def virtual_contacts(model) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+def virtual_contacts(model: HandModel) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """Virtual contacts on the palmar side: (V,) link index, (V, 3) link-frame point, (V, 3) normal."""
     names = model.anchor_names
     c = model._t(torch.float64, torch.device("cpu"))
@@ -87,7 +92,7 @@ class GraspItPlanner(Planner):
         amp = torch.where(torch.as_tensor(thumb_mask)[None], a[:, :1], a[:, 1:2])
         return q_open + amp.clamp(0, 1) * (q_closed - q_open)
 
-    def energies(self, model, obj_sdf, obj_pts, q, W, vc):
+    def energies(self, model: HandModel, obj_sdf, obj_pts, q, W, vc):
         """(B,) GraspIt!-style contact energy of grasps (B, Ja), (B, 4, 4) on the object."""
         link, xyz, nrm = vc
         T = model.forward_kinematics(q, W)
@@ -107,7 +112,7 @@ class GraspItPlanner(Planner):
         pen_hand = torch.relu(-obj_sdf(pts)).sum(1)
         return contact + self.anneal.collision_weight * (pen_obj + pen_hand) * CM
 
-    def autograsp(self, model, obj_sdf, q: torch.Tensor, W: torch.Tensor, q_closed: torch.Tensor) -> torch.Tensor:
+    def autograsp(self, model: HandModel, obj_sdf, q: torch.Tensor, W: torch.Tensor, q_closed: torch.Tensor) -> torch.Tensor:
         """Close every finger of (B, Ja) ``q`` towards ``q_closed`` until it touches the object (kinematic)."""
         groups = finger_groups(model)
         seg_finger = np.array([canonical.SEGMENTS[s].split("_")[0] if s >= 0 else "" for s in model.surface.segment])

@@ -8,6 +8,8 @@ Plugins are found through the ``dexfg`` entry-point group::
 A hook returns *folders*, not loaded objects: the core loads and validates them,
 so every hand fails in the same way, with messages naming the plugin and file.
 """
+# Hook specifications are signatures only (pluggy never runs their bodies).
+# mypy: disable-error-code="empty-body"
 from __future__ import annotations
 
 from typing import TYPE_CHECKING

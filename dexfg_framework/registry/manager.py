@@ -127,14 +127,15 @@ class Registry:
         ``name``) become problems, two different classes under one name an error."""
         found: dict[str, type] = {}
         for plugin, cls in self._collect(hook_name):
-            if not (isinstance(cls, type) and issubclass(cls, base) and getattr(cls, "name", "")):
+            name = getattr(cls, "name", "") if isinstance(cls, type) and issubclass(cls, base) else ""
+            if not (isinstance(name, str) and name):
                 self.problems.append(f"plugin {plugin!r}: {hook_name} returned {cls!r}, "
                                      f"not a {base.__name__} subclass with a name")
                 continue
-            if cls.name in found and found[cls.name] is not cls:
-                raise DuplicateNameError(f"{kind} {cls.name!r} is provided twice ({found[cls.name].__module__} "
+            if name in found and found[name] is not cls:
+                raise DuplicateNameError(f"{kind} {name!r} is provided twice ({found[name].__module__} "
                                          f"and {cls.__module__}); uninstall or disable one")
-            found[cls.name] = cls
+            found[name] = cls  # type: ignore[assignment]  # checked: a subclass of base
         return found
 
     def generators(self) -> dict[str, type]:

@@ -15,6 +15,8 @@ its candidate fingers touched the object most in the demonstration.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import time
 from dataclasses import dataclass, field
 
@@ -23,6 +25,10 @@ import torch
 
 from dexfg_framework import canonical
 from dexfg_framework.errors import DexfgError
+
+if TYPE_CHECKING:
+    from dexfg_framework.contact.extract import ContactMaps
+    from dexfg_framework.hands.model import HandModel
 
 
 @dataclass(frozen=True)
@@ -50,17 +56,18 @@ class MappingResult:
     history: list[float] = field(default_factory=list)
 
 
-def finger_assignment(robot, finger_contact: dict[str, int] | None = None) -> dict[str, str]:
+def finger_assignment(robot: HandModel, finger_contact: dict[str, int] | None = None) -> dict[str, str]:
     """robot finger -> demonstrated finger it plays, from the hand's finger rules.
 
     ``finger_contact``: demo contact points per canonical finger (stand-ins pick the largest).
     """
     rules = robot.spec.fingers
-    out = {}
+    stand_in: dict[str, list[str]] = {str(k): [str(p) for p in v] for k, v in rules.stand_in.items()}
+    out: dict[str, str] = {}
     for f in robot.fingers:
         if f in rules.drop:
             continue
-        plays = rules.stand_in.get(f)
+        plays = stand_in.get(f)
         if plays:
             counts = finger_contact or {}
             out[f] = max(plays, key=lambda p: (counts.get(p, 0), -plays.index(p)))
@@ -69,7 +76,7 @@ def finger_assignment(robot, finger_contact: dict[str, int] | None = None) -> di
     return out
 
 
-def finger_contact_counts(maps) -> dict[str, int]:
+def finger_contact_counts(maps: ContactMaps) -> dict[str, int]:
     """Contact points per canonical finger from ContactMaps' knuckle-level labels."""
     counts: dict[str, int] = {}
     for seg, n in maps.segment_counts().items():
@@ -87,7 +94,7 @@ def _rename_finger(joint: str, finger_map: dict[str, str]) -> str | None:
     return f"{finger_map[finger]}_{rest}"
 
 
-def map_grasp(human, q_human: torch.Tensor, robot, finger_map: dict[str, str] | None = None,
+def map_grasp(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_map: dict[str, str] | None = None,
               cfg: MappingConfig = MappingConfig(), object_scale: float | None = None,
               start: torch.Tensor | None = None) -> MappingResult:
     """Map the human hand's (1, Jh) joints onto ``robot`` (HandModel); returns its (1, Ja) joints.

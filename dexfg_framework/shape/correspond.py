@@ -9,6 +9,8 @@ another instance this way.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from dataclasses import replace
 
 import numpy as np
@@ -17,6 +19,11 @@ from scipy.spatial import cKDTree
 
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.shape.model import ShapeModel
+
+if TYPE_CHECKING:
+    from dexfg_framework.contact.extract import ContactMaps
+    from dexfg_framework.objects.category import Category
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 
 class Correspondence:
@@ -38,7 +45,7 @@ class Correspondence:
         self._surface: dict[str, tuple[np.ndarray, np.ndarray, cKDTree]] = {}
 
     @classmethod
-    def for_category(cls, category, **kw) -> Correspondence:
+    def for_category(cls, category: Category, **kw) -> Correspondence:
         path = category.weights_path("shape_model")
         if path is None:
             raise DexfgError(f"category {category.name!r} has no shape model (category.yaml weights.shape_model); "
@@ -46,7 +53,7 @@ class Correspondence:
         kw.setdefault("template", category.instance(0))
         return cls(ShapeModel.load(path), **kw)
 
-    def code(self, obj) -> torch.Tensor:
+    def code(self, obj: ObjectMesh) -> torch.Tensor:
         """(latent,) the code of an ObjectMesh: its training code, or one inferred from its SDF."""
         if obj.name in self._codes:
             return self._codes[obj.name]
@@ -80,7 +87,7 @@ class Correspondence:
 
         return torch.as_tensor(cached_arrays("codes", key, build)["code"])
 
-    def to_template(self, obj, points: np.ndarray) -> np.ndarray:
+    def to_template(self, obj: ObjectMesh, points: np.ndarray) -> np.ndarray:
         """(N, 3) surface points of ``obj`` (metres) -> (N, 3) template-space points (normalised units)."""
         code = self.code(obj)
         x = torch.as_tensor(np.asarray(points), dtype=torch.float32)
@@ -94,7 +101,7 @@ class Correspondence:
             self._surface[obj.name] = (pts, u, cKDTree(u))
         return self._surface[obj.name]
 
-    def from_template(self, obj, u: np.ndarray, refine_steps: int = 30) -> np.ndarray:
+    def from_template(self, obj: ObjectMesh, u: np.ndarray, refine_steps: int = 30) -> np.ndarray:
         """(N, 3) template-space points -> (N, 3) points on ``obj``'s surface that warp onto them."""
         pts, _, tree = self._candidates(obj)
         _, nn = tree.query(np.asarray(u))
@@ -135,18 +142,18 @@ class Correspondence:
             best[better] = xt[better]
         return best.numpy().astype(np.float64)
 
-    def map_points(self, src, points: np.ndarray, dst, refine_steps: int = 30) -> np.ndarray:
+    def map_points(self, src: ObjectMesh, points: np.ndarray, dst: ObjectMesh, refine_steps: int = 30) -> np.ndarray:
         """(N, 3) points of instance ``src`` -> (N, 3) corresponding points on instance ``dst``."""
         return self.from_template(dst, self.to_template(src, points), refine_steps)
 
-    def nearest_source(self, src, src_points: np.ndarray, dst, dst_points: np.ndarray) -> np.ndarray:
+    def nearest_source(self, src: ObjectMesh, src_points: np.ndarray, dst: ObjectMesh, dst_points: np.ndarray) -> np.ndarray:
         """(M,) for each of ``dst_points`` the index of the corresponding one of ``src_points``."""
         u_src = self.to_template(src, src_points)
         u_dst = self.to_template(dst, dst_points)
         return cKDTree(u_src).query(u_dst)[1]
 
 
-def diffuse_contact(maps, src, dst, corr: Correspondence, n_points: int | None = None, seed: int = 0):
+def diffuse_contact(maps: ContactMaps, src: ObjectMesh, dst: ObjectMesh, corr: Correspondence, n_points: int | None = None, seed: int = 0):
     """Carry ContactMaps made on ``src`` over to instance ``dst`` of the same category.
 
     ``dst`` is sampled like the source (``n_points`` surface points, default the source's

@@ -11,15 +11,21 @@ prior uses) and takes the test-instance surface point that lands nearest the key
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from scipy.spatial import cKDTree
 
 from dexfg_framework.errors import DexfgError
 
+if TYPE_CHECKING:
+    from dexfg_framework.objects.category import Category
+    from dexfg_framework.objects.mesh import ObjectMesh
+
 THRESHOLDS = (0.01, 0.02)
 
 
-def bbox_transfer(src, points: np.ndarray, dst, n_candidates: int = 30_000, seed: int = 0) -> np.ndarray:
+def bbox_transfer(src: ObjectMesh, points: np.ndarray, dst: ObjectMesh, n_candidates: int = 30_000, seed: int = 0) -> np.ndarray:
     """(N, 3) points of ``src`` -> ``dst`` by matching bounding boxes, then the nearest surface point."""
     lo_s, hi_s = src.mesh.bounds
     lo_d, hi_d = dst.mesh.bounds
@@ -29,7 +35,7 @@ def bbox_transfer(src, points: np.ndarray, dst, n_candidates: int = 30_000, seed
     return cand[cKDTree(cand).query(moved)[1]]
 
 
-def registration_transfer(src, points: np.ndarray, dst, cfg=None, seed: int = 0,
+def registration_transfer(src: ObjectMesh, points: np.ndarray, dst: ObjectMesh, cfg=None, seed: int = 0,
                           n_candidates: int = 30_000) -> np.ndarray:
     """(N, 3) points of ``src`` -> ``dst`` through a registration of ``dst`` onto ``src`` (cached)."""
     import torch
@@ -48,7 +54,7 @@ def pck_table(errors: np.ndarray, diagonals: np.ndarray) -> dict[str, float]:
     return {f"pck_{t}": float((rel < t).mean()) if len(rel) else float("nan") for t in THRESHOLDS}
 
 
-def evaluate_keypoints(category, corr, instances: list[int] | None = None) -> dict:
+def evaluate_keypoints(category: Category, corr, instances: list[int] | None = None) -> dict:
     """PCK of keypoint transfer from instance 0 to ``instances`` (default: the test split).
 
     Returns a JSON-ready dict: ``pck_0.01``, ``pck_0.02``, ``n_keypoints``, ``baseline`` and

@@ -54,6 +54,7 @@ class Template(nn.Module):
         # SDF of a sphere of radius 0.5, so training starts from a valid signed distance
         with torch.no_grad():
             for i, layer in enumerate(self.layers):
+                assert isinstance(layer, nn.Linear)
                 if i == len(self.layers) - 1:
                     nn.init.normal_(layer.weight, mean=math.sqrt(math.pi) / math.sqrt(dims[i]), std=1e-4)
                     nn.init.constant_(layer.bias, -0.5)

@@ -14,12 +14,17 @@ alignment, it follows parts whose size varies on their own (a pen's clip, a scis
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from dataclasses import asdict, dataclass
 
 import numpy as np
 import torch
 
 from dexfg_framework.errors import DexfgError
+
+if TYPE_CHECKING:
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 
 @dataclass(frozen=True)
@@ -82,7 +87,7 @@ def _farthest_points(p: np.ndarray, k: int, seed: int) -> np.ndarray:
     return np.array(idx)
 
 
-def register(src, dst, cfg: RegistrationConfig = RegistrationConfig(), seed: int = 0) -> Registration:
+def register(src: ObjectMesh, dst: ObjectMesh, cfg: RegistrationConfig = RegistrationConfig(), seed: int = 0) -> Registration:
     """Fit the map from ObjectMesh ``src`` onto ObjectMesh ``dst`` (both in the category frame)."""
     if not cfg.widths or cfg.steps < 1 or cfg.n_points < 2:
         raise DexfgError(f"registration settings {cfg}: need widths, steps >= 1 and n_points >= 2")
@@ -94,24 +99,24 @@ def register(src, dst, cfg: RegistrationConfig = RegistrationConfig(), seed: int
     moved = dst_b[0] + (P - src_b[0]) * stretch
     n_moved = NP / stretch  # normals transform by the inverse transpose of the (diagonal) stretch
     n_moved /= np.linalg.norm(n_moved, axis=1, keepdims=True).clip(1e-12)
-    f32 = dict(dtype=torch.float32)
-    X0 = torch.as_tensor(moved, **f32)
+    f32 = torch.float32
+    X0 = torch.as_tensor(moved, dtype=f32)
     controls = X0[torch.as_tensor(_farthest_points(moved, cfg.controls, seed))]
-    widths = torch.tensor([w * diag for w in cfg.widths], **f32)
+    widths = torch.tensor([w * diag for w in cfg.widths], dtype=f32)
     h = 0.005 * diag  # finite-difference step of the Jacobian
     # kernels (N, K) at the samples and at the samples moved by h along each axis (they are fixed)
-    at = [X0] + [X0 + h * torch.eye(3, **f32)[a] for a in range(3)]
+    at = [X0] + [X0 + h * torch.eye(3, dtype=f32)[a] for a in range(3)]
     kernels = [[torch.exp(-torch.cdist(p, controls).pow(2) / (2 * s * s)) for s in widths] for p in at]
-    weights = [torch.zeros(len(controls), 3, **f32, requires_grad=True) for _ in widths]
-    eye = torch.eye(3, **f32)
-    target = torch.cat([torch.as_tensor(Q, **f32), cfg.normal_weight * torch.as_tensor(NQ, **f32)], 1)
-    n_src = cfg.normal_weight * torch.as_tensor(n_moved, **f32)
+    weights = [torch.zeros(len(controls), 3, dtype=f32, requires_grad=True) for _ in widths]
+    eye = torch.eye(3, dtype=f32)
+    target = torch.cat([torch.as_tensor(Q, dtype=f32), cfg.normal_weight * torch.as_tensor(NQ, dtype=f32)], 1)
+    n_src = cfg.normal_weight * torch.as_tensor(n_moved, dtype=f32)
     opt = torch.optim.Adam(weights, lr=cfg.lr * diag)
     levels = len(widths)
     with torch.enable_grad():  # also when called under no_grad
         for it in range(cfg.steps):
             active = 1 + min(levels - 1, it * levels // cfg.steps)
-            disp = [sum(k @ w for k, w in zip(ks[:active], weights[:active])) for ks in kernels]
+            disp = [torch.stack([k @ w for k, w in zip(ks[:active], weights[:active])]).sum(0) for ks in kernels]
             X = X0 + disp[0]
             jac = eye + torch.stack([(d - disp[0]) / h for d in disp[1:]], -1)  # (N, 3, 3), columns d/dx_a
             fx = torch.cat([X, n_src], 1)
@@ -127,13 +132,13 @@ def register(src, dst, cfg: RegistrationConfig = RegistrationConfig(), seed: int
             opt.step()
     with torch.no_grad():
         X = X0 + sum(k @ w for k, w in zip(kernels[0], weights))
-        D = torch.cdist(X, torch.as_tensor(Q, **f32))
+        D = torch.cdist(X, torch.as_tensor(Q, dtype=f32))
         mean_dist = 0.5 * (D.min(1).values.mean() + D.min(0).values.mean()).item()
     return Registration(src_b, dst_b, controls.numpy().astype(np.float64), widths.numpy().astype(np.float64),
                         torch.stack(weights).detach().numpy().astype(np.float64), mean_dist)
 
 
-def registration_to(src, dst, cfg: RegistrationConfig = RegistrationConfig(), seed: int = 0) -> Registration:
+def registration_to(src: ObjectMesh, dst: ObjectMesh, cfg: RegistrationConfig = RegistrationConfig(), seed: int = 0) -> Registration:
     """:func:`register`, memoised on disk (DEXFG_CACHE/registrations) by both meshes, the settings and seed."""
     from dexfg_framework.objects.mesh import cached_arrays, content_key
 

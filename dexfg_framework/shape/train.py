@@ -37,7 +37,7 @@ import os
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Callable, TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -46,6 +46,10 @@ from dexfg_framework.errors import DexfgError
 from dexfg_framework.shape.model import ShapeModel, ShapeModelConfig
 from dexfg_framework.shape.register import RegistrationConfig, registration_to
 from dexfg_framework.shape.samples import SampleConfig, category_scale, sdf_samples
+
+if TYPE_CHECKING:
+    from dexfg_framework.objects.category import Category
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 
 @dataclass(frozen=True)
@@ -74,7 +78,7 @@ WARP_PRIORS = ("box", "identity", "registration")
 NESTED = ("samples", "model", "registration")
 
 
-def train_config_for(category, **overrides) -> TrainConfig:
+def train_config_for(category: Category, **overrides) -> TrainConfig:
     """The category's training settings: TrainConfig defaults, then category.yaml's
     ``shape_training``, then ``overrides`` (values that are None are ignored).
 
@@ -205,7 +209,7 @@ def warp_prior_targets(objs: list, points_n: np.ndarray, scale: float, cfg: Trai
     return out
 
 
-def instance_prior(obj, x_n: np.ndarray, scale: float, warp_prior: str, template,
+def instance_prior(obj: ObjectMesh, x_n: np.ndarray, scale: float, warp_prior: str, template,
                    registration: RegistrationConfig = RegistrationConfig(), seed: int = 0) -> np.ndarray:
     """(N, 3) normalised points of ``obj`` -> (N, 3) their prior template-space positions."""
     if warp_prior == "identity":
@@ -224,7 +228,7 @@ def instance_prior(obj, x_n: np.ndarray, scale: float, warp_prior: str, template
     raise DexfgError(f"warp prior {warp_prior!r} is not one of {', '.join(WARP_PRIORS)}")
 
 
-def training_data(category, cfg: TrainConfig) -> tuple[list, float, np.ndarray, np.ndarray]:
+def training_data(category: Category, cfg: TrainConfig) -> tuple[list, float, np.ndarray, np.ndarray]:
     """The training instances (template first), the category scale and (I, N, 3), (I, N) samples."""
     idx = category.train_indices
     if 0 in idx:  # the template instance takes code row 0
@@ -235,7 +239,7 @@ def training_data(category, cfg: TrainConfig) -> tuple[list, float, np.ndarray, 
     return objs, scale, np.stack(pts), np.stack(sdf)
 
 
-def train_shape_model(category, out: str | Path, cfg: TrainConfig = TrainConfig(), resume: bool = True,
+def train_shape_model(category: Category, out: str | Path, cfg: TrainConfig = TrainConfig(), resume: bool = True,
                       progress: Callable[[int, dict], None] | None = None, command: str = "") -> ShapeModel:
     """Train ``category``'s shape model and write it to ``out`` (safetensors); returns the model.
 
@@ -371,7 +375,7 @@ def trained_config(model: ShapeModel) -> TrainConfig:
         return TrainConfig()
 
 
-def infer_code_for_mesh(model: ShapeModel, obj, steps: int = 400, seed: int = 0, template=None) -> torch.Tensor:
+def infer_code_for_mesh(model: ShapeModel, obj: ObjectMesh, steps: int = 400, seed: int = 0, template=None) -> torch.Tensor:
     """A latent code for an ObjectMesh (in the category's canonical frame) not seen in training.
 
     ``template``: the category's template instance (an ObjectMesh), needed by the box and

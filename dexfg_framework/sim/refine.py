@@ -15,6 +15,8 @@ command that holds it (kept in the record).
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import time
 from dataclasses import dataclass
 
@@ -22,6 +24,10 @@ import numpy as np
 import torch
 
 from dexfg_framework.sim.scene import build_scene
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 
 @dataclass(frozen=True)
@@ -81,7 +87,7 @@ def _place_hand(m, d, idx, model, q: np.ndarray, W_palm: np.ndarray) -> None:
     d.qpos[root_q:root_q + 3], d.qpos[root_q + 3:root_q + 7] = _root_pose(model, W_palm)
 
 
-def reset_hand(m, d, idx, model, q: np.ndarray, W_palm: np.ndarray, ctrl: np.ndarray) -> None:
+def reset_hand(m, d, idx, model: HandModel, q: np.ndarray, W_palm: np.ndarray, ctrl: np.ndarray) -> None:
     """Reset ``d`` with the hand at actuated joints (Ja,) ``q`` and palm pose (4, 4) ``W_palm``, its weld
     target there and its servos commanded to ``ctrl``; kinematics computed."""
     import mujoco
@@ -100,7 +106,7 @@ def _palm_pose(m, d, idx, model) -> np.ndarray:
     return T @ model.T_root_palm
 
 
-def refine_grasp(model, obj, q: torch.Tensor, wrist: torch.Tensor, cfg: RefineConfig = RefineConfig()) -> RefineResult:
+def refine_grasp(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torch.Tensor, cfg: RefineConfig = RefineConfig()) -> RefineResult:
     """Attempt the grasp (1, Ja) ``q`` at palm pose (1, 4, 4) ``wrist`` on the static ``obj``."""
     import mujoco
 

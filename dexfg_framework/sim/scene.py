@@ -12,12 +12,18 @@ cached on disk), static or free.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
 from dexfg_framework.objects.mesh import cached_arrays, content_key
+
+if TYPE_CHECKING:
+    from dexfg_framework.hands.model import HandModel
+    from dexfg_framework.objects.mesh import ObjectMesh
 
 HAND_DENSITY = 1000.0  # kg/m^3, for inertia from the geoms
 OBJECT_MASS = 0.2  # kg, spread over the pieces by volume
@@ -77,7 +83,7 @@ class SceneIndex:
     object_geoms: np.ndarray
 
 
-def hand_mjcf(model, prefix: str = "h_") -> tuple[str, str, str, str]:
+def hand_mjcf(model: HandModel, prefix: str = "h_") -> tuple[str, str, str, str]:
     """MJCF pieces of a hand: (assets, worldbody, equality, actuator + contact) strings."""
     desc = model.description
     urdf = desc.urdf
@@ -157,7 +163,7 @@ def hand_mjcf(model, prefix: str = "h_") -> tuple[str, str, str, str]:
                                                       f"<contact>{''.join(excl)}</contact>")
 
 
-def build_scene(model, obj, object_free: bool = False, gravity: bool = False, timestep: float = 0.002,
+def build_scene(model: HandModel, obj: ObjectMesh, object_free: bool = False, gravity: bool = False, timestep: float = 0.002,
                 friction: float | None = None, object_mass: float = OBJECT_MASS, table_z: float | None = None):
     """Compile a MuJoCo scene of ``model`` (HandModel) and ``obj`` (ObjectMesh). Returns (MjModel, SceneIndex).
 

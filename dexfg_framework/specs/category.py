@@ -19,7 +19,7 @@ def _unit(v: Vec3) -> Vec3:
     n = math.sqrt(sum(x * x for x in v))
     if not math.isfinite(n) or n < 1e-9:
         raise ValueError("must be a non-zero direction")
-    return tuple(x / n for x in v)
+    return (v[0] / n, v[1] / n, v[2] / n)
 
 
 class CanonicalFrame(StrictModel):

@@ -30,7 +30,7 @@ class WristPose(StrictModel):
         n = math.sqrt(sum(x * x for x in v))
         if n < 1e-6:
             raise ValueError("quaternion must not be zero")
-        return tuple(x / n for x in v)
+        return (v[0] / n, v[1] / n, v[2] / n, v[3] / n)
 
 
 class DemoSpec(StrictModel):

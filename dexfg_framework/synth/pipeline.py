@@ -13,7 +13,7 @@ import json
 import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
-from typing import Callable, Literal
+from typing import Any, Callable, Literal, TYPE_CHECKING
 
 import torch
 
@@ -23,6 +23,12 @@ from dexfg_framework.sim.refine import RefineConfig
 from dexfg_framework.optim.losses import LossWeights
 from dexfg_framework.optim.optimize import OptimConfig
 from dexfg_framework.optim.target import make_target
+
+if TYPE_CHECKING:
+    from dexfg_framework.contact.extract import ContactMaps
+    from dexfg_framework.objects.category import Category
+    from dexfg_framework.objects.mesh import ObjectMesh
+    from dexfg_framework.registry.manager import Registry
 
 Init = Literal["mapping", "mean", "direct", "fingertip"]
 
@@ -64,7 +70,8 @@ def _joints(model, q: torch.Tensor) -> tuple[dict, dict]:
 class Synthesizer:
     """Everything loaded once for one (hand, category) pair."""
 
-    def __init__(self, hand: str, category: str, config: SynthConfig = SynthConfig(), registry=None,
+    def __init__(self, hand: str, category: str, config: SynthConfig = SynthConfig(),
+                 registry: Registry | None = None,
                  device: str | torch.device = "cpu"):
         from dexfg_framework.contact.demo import load_demo
         from dexfg_framework.contact.extract import extract_contact
@@ -79,8 +86,8 @@ class Synthesizer:
         if not paths:
             raise DexfgError(f"category {category!r} has no demonstration (category.yaml demos: [])")
         self.demo = load_demo(paths[0], self.registry, category=self.category)
-        if self.demo.hand_model is None:
-            raise DexfgError(f"{paths[0]}: synthesis needs a demonstration by a registered hand (its joints)")
+        #: the demonstrating HandModel, its (1, Jh) joints and (1, 4, 4) palm pose (object frame)
+        self.human, self.demo_q, self.demo_wrist = self.demo.by_hand()
         self.maps = extract_contact(self.demo.object, self.demo.hand)
         self.finger_map = finger_assignment(self.model, finger_contact_counts(self.maps))
         self._corr = None
@@ -95,7 +102,7 @@ class Synthesizer:
             self._corr = Correspondence.for_category(self.category)
         return self._corr
 
-    def contact_for(self, obj):
+    def contact_for(self, obj: ObjectMesh):
         """The demonstration's contact maps on ``obj`` (diffused unless it is the demo's own)."""
         if obj.name == self.demo.object.name:
             return self.maps
@@ -103,7 +110,7 @@ class Synthesizer:
 
         return diffuse_contact(self.maps, self.demo.object, obj, self.correspondence)
 
-    def target_for(self, obj, maps=None):
+    def target_for(self, obj: ObjectMesh, maps: ContactMaps | None = None):
         """The GraspTarget of ``obj`` for this hand: the demo's contact on it (``maps``, default
         :meth:`contact_for`), relabelled by the finger map, object scaled by the hand's factor."""
         return make_target(self.contact_for(obj) if maps is None else maps, obj, self.finger_map, self.scale)
@@ -111,17 +118,17 @@ class Synthesizer:
     def initial_grasp(self, init: Init | None = None) -> tuple[torch.Tensor, dict]:
         """(1, Ja) initial joints by ``init`` and the mapping's figures."""
         init = init or self.cfg.init
-        m, human = self.model, self.demo.hand_model
+        m, human = self.model, self.human
         info: dict = {"init": init}
         if init == "mean":
             q = (torch.as_tensor(m.lower, dtype=torch.float64) + torch.as_tensor(m.upper, dtype=torch.float64))[None] / 2
         elif init == "direct":
             from dexfg_framework.retarget.mapping import _start_angles
 
-            q = m.from_canonical(_start_angles(human.to_canonical(self.demo.q), self.finger_map), torch.float64)
+            q = m.from_canonical(_start_angles(human.to_canonical(self.demo_q), self.finger_map), torch.float64)
         else:
             cfg = self.cfg.mapping if init == "mapping" else replace(self.cfg.mapping, a2=0.0)
-            res = map_grasp(human, self.demo.q, m, self.finger_map, cfg)
+            res = map_grasp(human, self.demo_q, m, self.finger_map, cfg)
             q = res.q
             info.update({"cost_start": round(res.cost_start, 5), "cost": round(res.cost, 5),
                          "task_term": round(res.task_term, 5), "joint_term": round(res.joint_term, 5),
@@ -154,15 +161,15 @@ class Synthesizer:
         t_map = time.perf_counter()
         target = self.target_for(obj, maps)
         on = self.device if self.planner().follows_device else torch.device("cpu")
-        W0 = self.demo.wrist.clone().double()
+        W0 = self.demo_wrist.clone().double()
         W0[:, :3, 3] *= self.scale
         if maps is not self.maps:  # carry the palm with the contact: shift by the contact centroid's move
             c_src = self.maps.object_points[self.maps.object_in_contact].mean(0)
             c_dst = maps.object_points[maps.object_in_contact].mean(0) if maps.object_in_contact.any() else c_src
             W0[0, :3, 3] += torch.as_tensor((c_dst - c_src) * self.scale)
         target = target.to(on)
-        problem = PlanProblem(self.model, target, q0.double().to(on), W0.to(on), self.demo.hand_model,
-                              self.demo.q.double(), self.finger_map, self.scale, self.cfg)
+        problem = PlanProblem(self.model, target, q0.double().to(on), W0.to(on), self.human,
+                              self.demo_q.double(), self.finger_map, self.scale, self.cfg)
         planned = self.planner().plan(problem, self.cfg.grasps, self.cfg.seed)
         t_opt = time.perf_counter()
         base = {"hand": self.model.name, "hand_spec_hash": self.model.description.spec_hash(),
@@ -238,7 +245,7 @@ def resolve_device(device: str | torch.device) -> torch.device:
 
 
 def synthesize(hand: str, category: str, out: str | Path, instances: list | None = None,
-               config: SynthConfig = SynthConfig(), render: bool = False, registry=None,
+               config: SynthConfig = SynthConfig(), render: bool = False, registry: Registry | None = None,
                progress: Callable[[int, int, str], None] | None = None, lock=None,
                device: str | torch.device = "cpu"):
     """Synthesise grasps for ``instances`` (default: every instance) into the dataset ``out``.
@@ -283,7 +290,7 @@ def synthesize(hand: str, category: str, out: str | Path, instances: list | None
     return ds
 
 
-def instance_list(category, instances: list[str] | None, objects: int | None) -> list[int] | None:
+def instance_list(category: Category, instances: list[str] | None, objects: int | None) -> list[int] | None:
     """Instances from ``--instances`` names/indices or the first ``--objects`` N."""
     if instances:
         return [category.index_of(i) for i in instances]
@@ -325,7 +332,7 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
             raise DexfgError(f"--off {', '.join(bad)}: not a loss term or weight (have "
                              f"{', '.join(LOSS_GROUPS)}, {', '.join(LossWeights.__dataclass_fields__)})")
         optim = replace(optim, weights=optim.weights.without(*off))
-    kw = {"optim": optim}
+    kw: dict[str, Any] = {"optim": optim}
     if init is not None:
         if init not in ("mapping", "mean", "direct", "fingertip"):
             raise DexfgError(f"--init {init!r}: choose mapping, mean, direct or fingertip")
