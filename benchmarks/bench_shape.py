@@ -18,10 +18,10 @@ from dexfg_framework.contact.demo import load_demo
 from dexfg_framework.contact.extract import extract_contact
 from dexfg_framework.registry import get_registry
 from dexfg_framework.shape.correspond import Correspondence, diffuse_contact
+from dexfg_framework.shape.infer import infer_code_for_mesh
 from dexfg_framework.shape.model import ShapeModel
 from dexfg_framework.shape.register import register
-from dexfg_framework.shape.train import (infer_code_for_mesh, shape_losses, train_config_for, training_data,
-                                         warp_prior_targets)
+from dexfg_framework.shape.train import shape_losses, train_config_for, training_data, warp_prior_targets
 
 
 def _median(f, runs: int) -> float:

@@ -10,8 +10,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 import torch
-
 from conftest import ROOT
+
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.registry import get_registry
 from dexfg_framework.shape.model import ShapeModel, ShapeModelConfig
@@ -195,7 +195,7 @@ def test_category_training_settings_are_merged_and_checked(blocks):
 
 
 def test_the_warp_prior_is_recorded_and_used_again_for_new_codes(blocks, tmp_path):
-    from dexfg_framework.shape.train import infer_code_for_mesh, trained_prior
+    from dexfg_framework.shape.infer import infer_code_for_mesh, trained_prior
 
     cfg = replace(TINY, steps=20, warp_prior="identity", w_warp=0.7)
     model = train_shape_model(blocks, tmp_path / "identity.safetensors", cfg)
@@ -301,8 +301,9 @@ def test_registration_of_a_shape_onto_itself_is_close_to_identity_and_cached(blo
 
 
 def test_training_with_the_registration_prior_records_it_and_reuses_it_for_new_codes(blocks, tmp_path):
+    from dexfg_framework.shape.infer import infer_code_for_mesh, trained_config
     from dexfg_framework.shape.register import RegistrationConfig
-    from dexfg_framework.shape.train import config_from_dict, infer_code_for_mesh, instance_prior, trained_config
+    from dexfg_framework.shape.train import config_from_dict, instance_prior
 
     cfg = config_from_dict({"steps": 20, "warp_prior": "registration", "w_warp": 0.5,
                             "registration": {**SMALL_REGISTRATION, "widths": [0.3, 0.1]}})

@@ -17,7 +17,6 @@ from dexfg_framework.specs.load import load_spec, read_yaml, yaml_line
 
 if TYPE_CHECKING:  # types only: the registry is wired in above this layer
     from dexfg_framework.hands.model import HandModel
-    from dexfg_framework.hands.model import HandModel
     from dexfg_framework.objects.category import Category
     from dexfg_framework.objects.mesh import ObjectMesh
     from dexfg_framework.registry.manager import Registry

@@ -19,14 +19,14 @@ of a hand-sized scene), so ``contact_scale`` is 2 per cm = 200 per metre.
 """
 from __future__ import annotations
 
-from typing import Any, TYPE_CHECKING
-
 import json
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
+import torch
 from scipy.spatial import cKDTree
 
 from dexfg_framework import canonical
@@ -45,8 +45,15 @@ class ContactParams:
     anchor_radius: float = 0.02  # m: a contact point joins O^{A_i} within this of anchor i
 
 
-def contact_value(d: np.ndarray, scale: float = 200.0) -> np.ndarray:
-    """Omega = 1 - 2 (sigmoid(scale * max(0, d)) - 0.5), in [0, 1]; d in metres."""
+ArrayT = TypeVar("ArrayT", np.ndarray, torch.Tensor)
+
+
+def contact_value(d: ArrayT, scale: float = 200.0) -> ArrayT:
+    """The paper's contact map Omega = 1 - 2 (sigmoid(scale * max(0, d)) - 0.5), in [0, 1], of
+    signed distances ``d`` in metres (NumPy array or torch tensor, any shape). The default scale is
+    the paper's sigmoid(2 d) with d in centimetres."""
+    if isinstance(d, torch.Tensor):
+        return 1.0 - 2.0 * (torch.sigmoid(scale * torch.relu(d)) - 0.5)
     d = np.maximum(d, 0.0)
     return 1.0 - 2.0 * (1.0 / (1.0 + np.exp(-scale * d)) - 0.5)
 

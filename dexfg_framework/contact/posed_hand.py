@@ -1,11 +1,10 @@
 """A demonstrator hand in one pose: the geometry contact extraction needs, from a HandModel or a mesh."""
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch

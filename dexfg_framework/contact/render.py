@@ -19,9 +19,6 @@ if TYPE_CHECKING:
     from dexfg_framework.contact.extract import ContactMaps
     from dexfg_framework.contact.posed_hand import PosedHand
     from dexfg_framework.objects.mesh import ObjectMesh
-    from dexfg_framework.contact.extract import ContactMaps
-    from dexfg_framework.contact.posed_hand import PosedHand
-    from dexfg_framework.objects.mesh import ObjectMesh
 
 _OBJECT = (0.80, 0.80, 0.82)
 _UNLABELLED = (0.85, 0.85, 0.85)

@@ -10,20 +10,19 @@ have left out).
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import hashlib
 import json
-import math
 import os
 import time
 from dataclasses import asdict, dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
 
 from dexfg_framework.contact import quality
 from dexfg_framework.evaluate.protocol import SimProtocol
+from dexfg_framework.geometry.transforms import quaternion_to_matrix, rotation_angle
 
 if TYPE_CHECKING:
     from dexfg_framework.hands.model import HandModel
@@ -56,9 +55,8 @@ class EvalConfig:
 
 def hand_rotation_distance(q1, q2) -> float:
     """2 arccos |<q1, q2>| of two wxyz quaternions, radians (0 .. pi)."""
-    a = np.asarray(q1, np.float64) / np.linalg.norm(q1)
-    b = np.asarray(q2, np.float64) / np.linalg.norm(q2)
-    return 2.0 * math.acos(min(1.0, abs(float(a @ b))))
+    R1, R2 = (quaternion_to_matrix(torch.as_tensor(q, dtype=torch.float64)) for q in (q1, q2))
+    return float(rotation_angle(R1, R2, eps=0.0))
 
 
 def functionality(touched: np.ndarray, demo: np.ndarray) -> tuple[float, float]:

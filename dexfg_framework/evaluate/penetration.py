@@ -5,9 +5,8 @@ bodies are negative, times the voxel volume. Metres inside; the reported values 
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from collections.abc import Callable, Iterator
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch

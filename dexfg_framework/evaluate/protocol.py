@@ -14,15 +14,15 @@ Every number is a field of :class:`SimProtocol` and recorded in each report.
 """
 from __future__ import annotations
 
-from typing import Any, TYPE_CHECKING
-
 import math
 from dataclasses import asdict, dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import torch
 
-from dexfg_framework.sim.refine import _palm_pose, _set_palm, reset_hand
+from dexfg_framework.geometry.transforms import rotation_angle
+from dexfg_framework.sim.refine import palm_pose, reset_hand, set_palm
 
 if TYPE_CHECKING:
     from dexfg_framework.hands.model import HandModel
@@ -129,17 +129,17 @@ def simulate_success(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: 
         d.ctrl[:] = qc + (q_sq - qc) * min(1.0, 2.0 * (k + 1) / n)  # ramp in the first half, then hold
         mujoco.mj_step(m, d)
     # reference: the object in the palm frame after the squeeze
-    P = _palm_pose(m, d, idx, model)
+    P = palm_pose(m, d, idx, model)
     p_obj, R_obj = _object_pose(d, idx)
     ref_p = P[:3, :3].T @ (p_obj - P[:3, 3])
     ref_R = P[:3, :3].T @ R_obj
 
     def held() -> bool:
-        P = _palm_pose(m, d, idx, model)
+        P = palm_pose(m, d, idx, model)
         p, R = _object_pose(d, idx)
         drift = float(np.linalg.norm(P[:3, :3].T @ (p - P[:3, 3]) - ref_p))
         Rr = ref_R.T @ (P[:3, :3].T @ R)
-        tilt = math.degrees(math.acos(float(np.clip((np.trace(Rr) - 1) / 2, -1, 1))))
+        tilt = math.degrees(float(rotation_angle(torch.eye(3, dtype=torch.float64), torch.as_tensor(Rr), eps=0.0)))
         out["max_drift_cm"] = max(out["max_drift_cm"], 100 * drift)
         out["max_tilt_deg"] = max(out["max_tilt_deg"], tilt)
         return drift <= cfg.max_drift and tilt <= cfg.max_tilt_deg
@@ -147,7 +147,7 @@ def simulate_success(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: 
     def move(phase, seconds, pose_at):
         n = steps(seconds)
         for k in range(n):
-            _set_palm(m, d, idx, model, pose_at((k + 1) / n))
+            set_palm(m, d, idx, model, pose_at((k + 1) / n))
             mujoco.mj_step(m, d)
             if k % 10 == 9 and not held():
                 out["failed_phase"] = phase

@@ -121,11 +121,6 @@ def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | No
     return out
 
 
-def evaluate_dataset(folder, cfg: EvalConfig = EvalConfig(), workers: int | None = None, progress=None) -> list[dict]:
-    """:func:`evaluate_datasets` of one folder."""
-    return evaluate_datasets([folder], cfg, workers, progress)
-
-
 def _mean(values) -> float | None:
     v = [float(x) for x in values if x is not None]
     return round(float(np.mean(v)), 6) if v else None

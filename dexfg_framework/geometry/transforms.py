@@ -67,27 +67,15 @@ def as_transform(wrist, batch: int, dtype: torch.dtype, device: torch.device) ->
     raise ValueError(f"wrist: expected (B, 4, 4), (B, 7) or (position, quaternion), got shape {tuple(wrist.shape)}")
 
 
-def invert_transform(T: Tensor) -> Tensor:
-    """Inverse of (..., 4, 4) rigid transforms."""
-    R = T[..., :3, :3].transpose(-1, -2)
-    out = torch.zeros_like(T)
-    out[..., :3, :3] = R
-    out[..., :3, 3] = -(R @ T[..., :3, 3:4])[..., 0]
-    out[..., 3, 3] = 1.0
-    return out
-
-
-def transform_points(T: Tensor, p: Tensor) -> Tensor:
-    """Apply (..., 4, 4) transforms to (..., N, 3) points."""
-    return p @ T[..., :3, :3].transpose(-1, -2) + T[..., None, :3, 3]
-
-
-def quaternion_distance(q1: Tensor, q2: Tensor) -> Tensor:
-    """Rotation angle between (..., 4) wxyz quaternions: ``2 arccos |<q1, q2>|``, radians."""
-    q1 = q1 / q1.norm(dim=-1, keepdim=True)
-    q2 = q2 / q2.norm(dim=-1, keepdim=True)
-    d = (q1 * q2).sum(-1).abs().clamp(max=1.0 - 1e-7)
-    return 2 * torch.arccos(d)
+def rotation_angle(R1: Tensor, R2: Tensor, eps: float = 1e-6) -> Tensor:
+    """(..., 3, 3) x 2 -> (...) angle of R1^T R2, radians (0 .. pi): the quaternion distance
+    2 arccos |<q1, q2>|, computed with atan2 so its gradient stays finite at and near zero
+    (``eps``: the smoothing of that gradient; 0 for the exact angle)."""
+    Rr = R1.transpose(-1, -2) @ R2
+    c = (Rr.diagonal(dim1=-2, dim2=-1).sum(-1) - 1.0) / 2.0
+    v = torch.stack([Rr[..., 2, 1] - Rr[..., 1, 2], Rr[..., 0, 2] - Rr[..., 2, 0], Rr[..., 1, 0] - Rr[..., 0, 1]],
+                    -1) / 2.0
+    return torch.atan2(torch.sqrt(v.pow(2).sum(-1) + eps ** 2), c)
 
 
 def axis_angle_to_matrix(r: torch.Tensor) -> torch.Tensor:

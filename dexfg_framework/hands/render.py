@@ -6,9 +6,8 @@ viewer in the first panel, thumb side in the second, from the fingertips in the 
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch

@@ -1,9 +1,8 @@
 """Pictures of objects: the mesh shaded, keypoints as labelled red balls, regions tinted."""
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import trimesh

@@ -25,26 +25,19 @@ and contact map (sigmoid of 2d, d in cm). Every term can be switched off by a ze
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from dataclasses import dataclass
-
 import torch
+
+from dexfg_framework.contact.extract import contact_value
+from dexfg_framework.geometry.transforms import rotation_angle
 
 if TYPE_CHECKING:
     from dexfg_framework.hands.model import HandModel
     from dexfg_framework.optim.target import GraspTarget
 
 CM = 100.0  # metres -> centimetres
-
-
-def rotation_angle(R1: torch.Tensor, R2: torch.Tensor, eps: float = 1e-6) -> torch.Tensor:
-    """(B, 3, 3) x 2 -> (B,) angle of R1^T R2, radians: the quaternion distance 2 arccos |<q1, q2>|,
-    computed with atan2 so its gradient stays finite at and near zero."""
-    Rr = R1.transpose(-1, -2) @ R2
-    c = (Rr.diagonal(dim1=-2, dim2=-1).sum(-1) - 1.0) / 2.0
-    v = torch.stack([Rr[:, 2, 1] - Rr[:, 1, 2], Rr[:, 0, 2] - Rr[:, 2, 0], Rr[:, 1, 0] - Rr[:, 0, 1]], -1) / 2.0
-    return torch.atan2(torch.sqrt(v.pow(2).sum(-1) + eps ** 2), c)
 
 
 @dataclass(frozen=True)
@@ -71,11 +64,6 @@ class LossWeights:
         return replace(self, **{n: 0.0 for n in names})
 
 
-def contact_value(d_cm: torch.Tensor) -> torch.Tensor:
-    """The paper's contact map of distances in cm: 1 - 2 (sigmoid(2 d) - 0.5)."""
-    return 1.0 - 2.0 * (torch.sigmoid(2.0 * d_cm) - 0.5)
-
-
 def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target: GraspTarget, init_q: torch.Tensor,
                  init_wrist: torch.Tensor, w: LossWeights = LossWeights()) -> dict[str, torch.Tensor]:
     """Every loss term, (B,) each, and their sum under ``total``.
@@ -94,7 +82,7 @@ def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target:
     # object side: the hand's signed distance at the object samples
     X = target.object_points.to(q)[None].expand(B, -1, -1)
     d_obj = model.signed_distance(T, X)  # (B, N) metres
-    omega_o = contact_value(torch.relu(d_obj) * CM)
+    omega_o = contact_value(d_obj)
     out["object_map"] = (omega_o - target.object_contact.to(q)).abs().mean(1) if w.object_map else zero
     out["interpenetration"] = torch.relu(-d_obj).sum(1) * CM if w.lambda6 else zero
 
@@ -102,7 +90,7 @@ def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target:
     d_hand = target.sdf(pts)  # (B, P) metres
     out["hand_in_object"] = torch.relu(-d_hand).sum(1) * CM if w.hand_in_object else zero
     if w.hand_map and target.hand_segment_contact:
-        omega_m = contact_value(torch.relu(d_hand) * CM)
+        omega_m = contact_value(d_hand)
         diffs = [(omega_m[:, idx].mean(1) - value).abs() for idx, value in target.hand_segment_contact_index(model)]
         out["hand_map"] = torch.stack(diffs, 1).mean(1) if diffs else zero
     else:

@@ -7,10 +7,9 @@ translation, and a rotation increment (axis-angle) on the initial palm orientati
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import time
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch

@@ -23,7 +23,6 @@ if TYPE_CHECKING:
     from dexfg_framework.contact.extract import ContactMaps
     from dexfg_framework.hands.model import HandModel
     from dexfg_framework.objects.mesh import ObjectMesh
-    from dexfg_framework.objects.mesh import ObjectMesh
 
 SEGMENT_SAMPLES = 48  # hand samples per segment in the pair-wise terms
 REGION_SAMPLES = 96  # object samples per contact region

@@ -16,9 +16,8 @@ palm pose is the demonstration's, carried to the object; the object is never loo
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch

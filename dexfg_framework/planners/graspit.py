@@ -15,10 +15,9 @@ a sphere around the object, approaching its centre, random roll. Nothing of the 
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch

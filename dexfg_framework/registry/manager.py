@@ -26,12 +26,6 @@ ENTRY_POINT_GROUP = "dexfg"
 
 
 @dataclass
-class _HandEntry:
-    folder: Path
-    plugin: str
-
-
-@dataclass
 class Registry:
     """Typed facade over the pluggy plugin manager."""
 

@@ -15,10 +15,9 @@ its candidate fingers touched the object most in the demonstration.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import time
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -172,7 +171,7 @@ def map_grasp(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_
 
     # start: the direct joint mapping (each robot finger copies the human finger it plays), clamped
     if start is None:
-        x0 = robot.from_canonical(_start_angles(human_canon, finger_map), dtype)[0].numpy().astype(np.float64)
+        x0 = robot.from_canonical(direct_joint_angles(human_canon, finger_map), dtype)[0].numpy().astype(np.float64)
     else:
         x0 = start.detach().to(dtype).reshape(-1).cpu().numpy()
         if x0.shape != lo.shape:
@@ -201,7 +200,7 @@ def map_grasp(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_
                          len(history), time.perf_counter() - t0, dict(finger_map), status, history)
 
 
-def _start_angles(human_canon: dict[str, float], finger_map: dict[str, str]) -> dict[str, float]:
+def direct_joint_angles(human_canon: dict[str, float], finger_map: dict[str, str]) -> dict[str, float]:
     """Canonical angles for the robot's fingers, each copied from the human finger it plays."""
     out = {}
     for r, h in finger_map.items():

@@ -9,9 +9,8 @@ another instance this way.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -71,7 +70,7 @@ class Correspondence:
         import hashlib
 
         from dexfg_framework.objects.mesh import cached_arrays, content_key
-        from dexfg_framework.shape.train import infer_code_for_mesh, trained_config
+        from dexfg_framework.shape.infer import infer_code_for_mesh, trained_config
 
         h = hashlib.sha256()
         for t in self.model.state_dict().values():

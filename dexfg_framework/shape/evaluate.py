@@ -61,7 +61,7 @@ def evaluate_keypoints(category: Category, corr, instances: list[int] | None = N
     ``registration_baseline`` (same keys), ``per_keypoint`` mean relative errors and
     ``per_instance`` details.
     """
-    from dexfg_framework.shape.train import trained_config
+    from dexfg_framework.shape.infer import trained_config
 
     made = trained_config(corr.model)
     src = category.instance(0)

@@ -14,9 +14,8 @@ alignment, it follows parts whose size varies on their own (a pen's clip, a scis
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from dataclasses import asdict, dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch

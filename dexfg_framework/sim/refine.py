@@ -15,10 +15,9 @@ command that holds it (kept in the record).
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import time
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -73,7 +72,7 @@ def _root_pose(model, W_palm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return T_root[:3, 3], q
 
 
-def _set_palm(m, d, idx, model, W_palm: np.ndarray) -> None:
+def set_palm(m, d, idx, model, W_palm: np.ndarray) -> None:
     """Move the mocap body (the hand's weld target) to palm pose ``W_palm``."""
     d.mocap_pos[idx.mocap_id], d.mocap_quat[idx.mocap_id] = _root_pose(model, W_palm)
 
@@ -94,12 +93,12 @@ def reset_hand(m, d, idx, model: HandModel, q: np.ndarray, W_palm: np.ndarray, c
 
     mujoco.mj_resetData(m, d)
     _place_hand(m, d, idx, model, q, W_palm)
-    _set_palm(m, d, idx, model, W_palm)
+    set_palm(m, d, idx, model, W_palm)
     d.ctrl[:] = ctrl
     mujoco.mj_forward(m, d)
 
 
-def _palm_pose(m, d, idx, model) -> np.ndarray:
+def palm_pose(m, d, idx, model) -> np.ndarray:
     T = np.eye(4)
     T[:3, :3] = d.xmat[idx.root_body].reshape(3, 3)
     T[:3, 3] = d.xpos[idx.root_body]
@@ -138,7 +137,7 @@ def refine_grasp(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torc
         a = (k + 1) / cfg.approach_steps
         Wk = W_start.copy()
         Wk[:3, 3] = (1 - a) * W_start[:3, 3] + a * W[:3, 3]
-        _set_palm(m, d, idx, model, Wk)
+        set_palm(m, d, idx, model, Wk)
         mujoco.mj_step(m, d)
     for k in range(cfg.close_steps):  # close
         a = (k + 1) / cfg.close_steps
@@ -153,5 +152,5 @@ def _result(m, d, idx, model, pen_before: float, t0: float) -> RefineResult:
     pen_after, contacts = _penetration(m, d, idx)
     act_q = np.array([d.qpos[idx.hand_joint_qpos[model.joint_names.index(n)]] for n in model.actuated_joint_names])
     q_ref = model.clamp(torch.as_tensor(act_q)[None])
-    W_ref = torch.as_tensor(_palm_pose(m, d, idx, model))[None]
+    W_ref = torch.as_tensor(palm_pose(m, d, idx, model))[None]
     return RefineResult(q_ref, W_ref, pen_before, pen_after, contacts, time.perf_counter() - t0)

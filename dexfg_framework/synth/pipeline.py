@@ -18,7 +18,8 @@ from typing import Any, Callable, Literal, TYPE_CHECKING
 import torch
 
 from dexfg_framework.errors import DexfgError
-from dexfg_framework.retarget.mapping import MappingConfig, finger_assignment, finger_contact_counts, map_grasp
+from dexfg_framework.retarget.mapping import (MappingConfig, direct_joint_angles, finger_assignment,
+                                               finger_contact_counts, map_grasp)
 from dexfg_framework.sim.refine import RefineConfig
 from dexfg_framework.optim.losses import LossWeights
 from dexfg_framework.optim.optimize import OptimConfig
@@ -123,9 +124,7 @@ class Synthesizer:
         if init == "mean":
             q = (torch.as_tensor(m.lower, dtype=torch.float64) + torch.as_tensor(m.upper, dtype=torch.float64))[None] / 2
         elif init == "direct":
-            from dexfg_framework.retarget.mapping import _start_angles
-
-            q = m.from_canonical(_start_angles(human.to_canonical(self.demo_q), self.finger_map), torch.float64)
+            q = m.from_canonical(direct_joint_angles(human.to_canonical(self.demo_q), self.finger_map), torch.float64)
         else:
             cfg = self.cfg.mapping if init == "mapping" else replace(self.cfg.mapping, a2=0.0)
             res = map_grasp(human, self.demo_q, m, self.finger_map, cfg)
