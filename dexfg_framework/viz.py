@@ -5,6 +5,8 @@ from pathlib import Path
 
 import numpy as np
 
+from dexfg_framework.atomic import atomic_path
+
 
 def to_plot(p: np.ndarray) -> np.ndarray:
     """Palm frame (x thumb, y fingers, z palmar) -> plot axes: fingers up (+Z), palm towards -Y."""
@@ -53,11 +55,11 @@ def save_figure(fig, out: str | Path, dpi: int) -> Path:
     import matplotlib.pyplot as plt
 
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp.png")
-    fig.savefig(tmp, dpi=dpi)
-    plt.close(fig)
-    tmp.replace(out)
+    try:
+        with atomic_path(out, out.suffix or ".png") as tmp:
+            fig.savefig(tmp, dpi=dpi)
+    finally:
+        plt.close(fig)
     return out
 
 

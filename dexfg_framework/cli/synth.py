@@ -66,7 +66,6 @@ def cmd_synth(args) -> int:
         if args.threads:
             torch.set_num_threads(args.threads)
         reg = registry("categories")
-        reg.hands()
         cat = reg.category(args.category)
         reg.hand(args.hand)  # a clear error for an unknown hand before any work
         if args.planner:

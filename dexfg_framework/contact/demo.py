@@ -1,7 +1,6 @@
 """Demonstrations: load a ``*.demo.yaml`` into an object and a posed demonstrator hand; save one."""
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -10,6 +9,7 @@ import numpy as np
 import torch
 import yaml
 
+from dexfg_framework.atomic import atomic_write
 from dexfg_framework.contact.posed_hand import PosedHand
 from dexfg_framework.errors import DexfgError, SpecError
 from dexfg_framework.specs.demo import DemoSpec
@@ -111,8 +111,4 @@ def save_demo(spec: DemoSpec, path: Path | str) -> Path:
         data["wrist"] = {"position": [round(x, 6) for x in spec.wrist.position],
                          "quaternion_wxyz": [round(x, 6) for x in spec.wrist.quaternion_wxyz]}
     data["joints"] = {k: round(v, 5) for k, v in spec.joints.items()}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
-    tmp.write_text(yaml.safe_dump(data, sort_keys=False, width=110))
-    os.replace(tmp, path)
-    return path
+    return atomic_write(path, yaml.safe_dump(data, sort_keys=False, width=110))

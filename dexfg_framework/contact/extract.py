@@ -20,7 +20,6 @@ of a hand-sized scene), so ``contact_scale`` is 2 per cm = 200 per metre.
 from __future__ import annotations
 
 import json
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TypeVar
@@ -30,6 +29,7 @@ import torch
 from scipy.spatial import cKDTree
 
 from dexfg_framework import canonical
+from dexfg_framework.atomic import atomic_path
 
 if TYPE_CHECKING:
     from dexfg_framework.contact.posed_hand import PosedHand
@@ -120,10 +120,8 @@ class ContactMaps:
         arrays: dict[str, Any] = {k: v for k, v in self.__dict__.items() if isinstance(v, np.ndarray)}
         arrays["anchor_names"] = np.array(self.anchor_names, dtype="U40")
         arrays["params"] = np.array(json.dumps(self.params.__dict__))
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + f".{os.getpid()}.tmp.npz")
-        np.savez_compressed(tmp, **arrays)
-        os.replace(tmp, path)
+        with atomic_path(path, ".npz") as tmp:
+            np.savez_compressed(tmp, **arrays)
         return path
 
     @classmethod

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from dexfg_framework.atomic import atomic_write
 from dexfg_framework.evaluate.metrics import EvalConfig, evaluate_records
 
 EVAL_FILE = "evaluation.jsonl"
@@ -246,11 +247,6 @@ def write_report(summary: dict, results: list[dict], path: str | Path, cfg: Eval
     text = [f"# {title or 'DexFG grasp evaluation'}", "", extra, markdown_tables(summary), "",
             *[f"![{p.stem}]({p.name})" for p in pngs], "", "## Evaluation config", "", "```json",
             json.dumps(cfg.as_dict(), indent=2), "```", ""]
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text("\n".join(text))
-    os.replace(tmp, path)
-    csv_path = path.with_suffix(".csv")
-    tmp = csv_path.with_name(csv_path.name + ".tmp")
-    tmp.write_text(csv_table(summary))
-    os.replace(tmp, csv_path)
+    atomic_write(path, "\n".join(text))
+    csv_path = atomic_write(path.with_suffix(".csv"), csv_table(summary))
     return [path, csv_path, *pngs]

@@ -16,6 +16,7 @@ import numpy as np
 import torch
 import trimesh
 
+from dexfg_framework.atomic import atomic_path
 from dexfg_framework.errors import SpecError
 from dexfg_framework.geometry.sdf import SDFGrid, mesh_signed_distance
 from dexfg_framework.objects.generator import Region
@@ -56,10 +57,8 @@ def cached_arrays(kind: str, key: str, build) -> dict[str, np.ndarray]:
         except (OSError, ValueError, KeyError):
             pass
     arrays = build()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + f".{os.getpid()}.tmp.npz")
-    np.savez(tmp, **arrays)
-    os.replace(tmp, path)
+    with atomic_path(path, ".npz") as tmp:
+        np.savez(tmp, **arrays)
     return arrays
 
 

@@ -103,9 +103,53 @@ class Registry:
                 lambda folder, plugin: load_hand_folder(folder, source=plugin))
         return self._cache["hands"]
 
+    def _hand_folders(self) -> dict[str, tuple[str, Path]]:
+        """name -> (plugin, folder) of every hand, from each hand.yaml's ``name`` alone (fast: no
+        URDF, no checks); a folder whose name cannot be read is loaded in full to report why."""
+        if "hand_folders" not in self._cache:
+            import yaml
+
+            entries = self._collect("dexfg_register_hands")
+            for path in os.environ.get("DEXFG_HAND_PATH", "").split(os.pathsep):
+                if path:
+                    entries += [("DEXFG_HAND_PATH", f) for f in hand_folders(Path(path))]
+            found: dict[str, tuple[str, Path]] = {}
+            for plugin, folder in entries:
+                folder = Path(str(folder))
+                try:
+                    name = yaml.safe_load((folder / "hand.yaml").read_text()).get("name")
+                except (OSError, yaml.YAMLError, AttributeError):
+                    name = None
+                if not isinstance(name, str) or not name:
+                    self.hands()  # loads every folder: the unreadable one becomes a problem
+                    return {n: (d.source, d.folder) for n, d in self._cache["hands"].items()}
+                if name in found and found[name][1] != folder:
+                    raise DuplicateNameError(
+                        f"hand {name!r} is provided by both plugin {found[name][0]!r} ({found[name][1]}) and plugin "
+                        f"{plugin!r} ({folder}); uninstall or disable one (DEXFG_DISABLE_PLUGINS={plugin})")
+                found[name] = (plugin, folder)
+            self._cache["hand_folders"] = found
+        return self._cache["hand_folders"]
+
     def hand(self, name: str):
-        """The hand ``name``; an unknown name lists what is installed and suggests the close match."""
-        return self._lookup("hand", name, self.hands())
+        """The hand ``name``, loaded and checked on first use (the other hands are not loaded); an
+        unknown name lists what is installed and suggests the close match."""
+        if "hands" in self._cache:
+            return self._lookup("hand", name, self._cache["hands"])
+        one = self._cache.setdefault("hand_by_name", {})
+        if name not in one:
+            folders = self._hand_folders()
+            if name not in folders:
+                return self._lookup("hand", name, self.hands())  # the full load names what failed
+            from dexfg_framework.hands.description import load_hand_folder
+
+            plugin, folder = folders[name]
+            try:
+                one[name] = load_hand_folder(folder, source=plugin)
+            except SpecError as e:
+                self.problems.append(f"plugin {plugin!r}: invalid hand: {e}")
+                return self._lookup("hand", name, {n: None for n in folders if n != name})
+        return one[name]
 
     def hand_model(self, name: str):
         """The :class:`~dexfg_framework.hands.model.HandModel` of hand ``name`` (built once per registry)."""

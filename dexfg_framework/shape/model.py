@@ -16,13 +16,13 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import torch
 from torch import Tensor, nn
 
+from dexfg_framework.atomic import atomic_path
 from dexfg_framework.errors import DexfgError
 
 FORMAT = "dexfg-shape-model"
@@ -157,9 +157,8 @@ class ShapeModel(nn.Module):
                 "scale": repr(self.scale), "instances": json.dumps(self.instances),
                 "info": json.dumps({**self.info, **(extra or {})})}
         tensors = {k: v.detach().cpu().contiguous() for k, v in self.state_dict().items()}
-        tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
-        save_file(tensors, str(tmp), metadata=meta)
-        os.replace(tmp, path)
+        with atomic_path(path) as tmp:
+            save_file(tensors, str(tmp), metadata=meta)
         return path
 
     @classmethod

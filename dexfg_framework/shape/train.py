@@ -33,7 +33,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -42,6 +41,7 @@ from typing import TYPE_CHECKING, Callable
 import numpy as np
 import torch
 
+from dexfg_framework.atomic import atomic_path
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.shape.model import ShapeModel, ShapeModelConfig
 from dexfg_framework.shape.register import RegistrationConfig, registration_to
@@ -315,8 +315,6 @@ def train_shape_model(category: Category, out: str | Path, cfg: TrainConfig = Tr
 
 
 def _save_checkpoint(path: Path, model, opt, sched, step: int, elapsed: float, history, key: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
-    torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
-                "step": step, "elapsed": elapsed, "history": history, "config_hash": key}, tmp)
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:
+        torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
+                    "step": step, "elapsed": elapsed, "history": history, "config_hash": key}, tmp)

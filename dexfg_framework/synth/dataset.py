@@ -30,6 +30,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
+from dexfg_framework.atomic import atomic_write
 from dexfg_framework.errors import DexfgError
 
 MANIFEST = "manifest.json"
@@ -152,26 +153,6 @@ def _scan(shard: Path, manifest: dict | None, seen: dict[str, str]) -> list[_Lin
 
 
 # ---------------------------------------------------------------------------------- files
-def _fsync_dir(folder: Path) -> None:
-    fd = os.open(folder, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
-def atomic_write(path: Path, data: bytes | str) -> None:
-    """Write ``path`` through a temporary file beside it, fsynced, then renamed over it."""
-    data = data.encode() if isinstance(data, str) else data
-    tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
-    with open(tmp, "wb") as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
-    _fsync_dir(path.parent)
-
-
 def read_manifest(folder: str | Path) -> dict:
     """The manifest of a dataset folder; a clear error when it is missing or damaged."""
     path = Path(folder) / MANIFEST

@@ -10,7 +10,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 import torch
-from conftest import ROOT
+from support import ROOT
 
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.registry import get_registry

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import BUILTIN_HANDS, EXAMPLE_PLUGIN, HAND_DIR, ROOT
+from support import BUILTIN_HANDS, EXAMPLE_PLUGIN, HAND_DIR, ROOT
 from dexfg_framework.errors import DexfgError, DuplicateNameError, UnknownNameError
 from dexfg_framework.registry import get_registry
 

@@ -8,7 +8,7 @@ import pytest
 import torch
 import trimesh
 
-from conftest import hand_model, EXAMPLE_HAND
+from support import hand_model, EXAMPLE_HAND
 from dexfg_framework.errors import DexfgError, SpecError
 from dexfg_framework.hands.checks import check_hand
 from dexfg_framework.hands.description import load_hand_folder

@@ -10,7 +10,7 @@ import pytest
 from packaging.requirements import Requirement
 from packaging.utils import canonicalize_name
 
-from conftest import ROOT
+from support import ROOT
 from dexfg_framework.registry import get_registry
 
 LOCK = ROOT / "requirements" / "lock.txt"

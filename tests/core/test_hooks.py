@@ -8,7 +8,7 @@ import shutil
 
 import trimesh
 
-from conftest import EXAMPLE_HAND, ROOT
+from support import EXAMPLE_HAND, ROOT
 from dexfg_framework import hookimpl
 from dexfg_framework.objects.generator import GeneratedObject, Param, ShapeGenerator, box_region
 from dexfg_framework.planners.base import PlannedGrasp, Planner
@@ -65,7 +65,7 @@ def test_one_plugin_through_every_hook_reaches_the_registry(tmp_path):
     cat.mkdir()
     (cat / "category.yaml").write_text(
         "schema_version: 1\nname: test_cubes\ndescription: cubes from a plugin's generator\n"
-        "source: tests/test_hooks.py\ncanonical_frame: {origin: centre of the base, up: [0, 0, 1], "
+        "source: tests/core/test_hooks.py\ncanonical_frame: {origin: centre of the base, up: [0, 0, 1], "
         "functional: [1, 0, 0]}\ngenerator: {name: test_cube, seed: 0, count: 4}\nsplit: {test: [3]}\n"
         "keypoints: [top, base, corner_ppp, corner_mmp, corner_pmm]\nregions: [top]\n")
 

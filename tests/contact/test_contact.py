@@ -77,7 +77,7 @@ def test_contact_maps_round_trip(tmp_path):
 
 def test_human_hand_model_contact_matches_its_own_geometry():
     """A human-hand demonstration: touching segments give contact ~1, the rest of the object ~0."""
-    from conftest import hand_model
+    from support import hand_model
     from dexfg_framework.contact.author import pose_to_wrist
 
     human = hand_model("human")

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import torch
 
-from conftest import ROOT, hand_model
+from support import ROOT, hand_model
 from dexfg_framework.optim.losses import LossWeights, grasp_losses
 from dexfg_framework.optim.target import GraspTarget
 
@@ -213,7 +213,7 @@ def _hand_path_registry(monkeypatch, path):
 @pytest.mark.parametrize("hand", HANDS + ["example_claw"] + REFERENCE_HANDS)
 def test_synthesis_runs_unchanged_for_every_hand(hand, monkeypatch):
     """Mapping, optimisation and MuJoCo refinement for built-in, third-party and real-URDF hands."""
-    from conftest import EXAMPLE_HAND, REFERENCE
+    from support import EXAMPLE_HAND, REFERENCE
     from dexfg_framework.synth.pipeline import SynthConfig, Synthesizer, config_with
 
     if hand == "example_claw":

@@ -6,7 +6,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from conftest import BUILTIN_HANDS
+from support import BUILTIN_HANDS
 from dexfg_framework.registry import get_registry
 from dexfg_framework.sim.refine import reset_hand
 from dexfg_framework.sim.scene import build_scene

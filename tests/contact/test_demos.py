@@ -11,7 +11,7 @@ import pytest
 import torch
 import yaml
 
-from conftest import ROOT
+from support import ROOT
 from dexfg_framework.contact.demo import load_demo
 from dexfg_framework.errors import DexfgError, SpecError
 from dexfg_framework.registry import get_registry

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import torch
 
-from conftest import EXAMPLE_HAND, hand_model
+from support import EXAMPLE_HAND, hand_model
 from dexfg_framework.geometry import sdf as sdf_fn
 from dexfg_framework.geometry.sdf import SDFGrid, mesh_signed_distance
 from dexfg_framework.geometry.transforms import matrix_to_quaternion, quaternion_to_matrix

@@ -9,7 +9,7 @@ import pytest
 import torch
 import yourdfpy
 
-from conftest import BUILTIN_HANDS, EXAMPLE_HAND, EXPECTED_DOF_DOA, HAND_DIR, hand_model
+from support import BUILTIN_HANDS, EXAMPLE_HAND, EXPECTED_DOF_DOA, HAND_DIR, hand_model
 from dexfg_framework import canonical
 from dexfg_framework.hands.checks import check_hand
 from dexfg_framework.hands.geometry import link_signed_distance_np

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import torch
 
-from conftest import hand_model
+from support import hand_model
 from dexfg_framework.retarget.mapping import MappingConfig, finger_assignment, map_grasp
 
 ROBOTS = ["shadow", "schunk_svh", "hit_dlr_ii", "allegro", "barrett", "parallel_gripper"]

@@ -5,7 +5,7 @@ import json
 import subprocess
 import sys
 
-from conftest import BUILTIN_HANDS, EXPECTED_DOF_DOA
+from support import BUILTIN_HANDS, EXPECTED_DOF_DOA
 
 DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
 

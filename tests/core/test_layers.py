@@ -5,7 +5,7 @@ imports under ``if TYPE_CHECKING:`` (annotations only) do not. The root package 
 lazy ``__getattr__`` may reach anything; what it defines itself (``__version__``, ``hookimpl``, the
 errors) sits at the bottom.
 
-    python tests/test_layers.py     # prints the graph's figures (modules, imports, cycles, upward)
+    python tests/core/test_layers.py     # prints the graph's figures (modules, imports, cycles, upward)
 """
 from __future__ import annotations
 
@@ -14,11 +14,11 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
-PACKAGE = Path(__file__).resolve().parents[1] / "dexfg_framework"
+PACKAGE = Path(__file__).resolve().parents[2] / "dexfg_framework"
 
 #: Bottom to top; a module may import its own layer's packages and the layers below.
 LAYERS = [
-    ("dexfg_framework", "errors", "canonical", "versions", "plugin"),  # core
+    ("dexfg_framework", "errors", "canonical", "versions", "plugin", "atomic"),  # core
     ("specs",),  # file models
     ("geometry", "viz"),  # transforms, signed distances, figures
     ("hands", "objects"),  # HandModel, object meshes and categories

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 import torch
 
-from conftest import REFERENCE, ROOT, hand_model
+from support import REFERENCE, ROOT, hand_model
 
 REFERENCE_HANDS = REFERENCE / "hands"
 EXAMPLES = ROOT / "examples" / "reference_hands"

@@ -6,7 +6,7 @@ import pytest
 import torch
 from scipy.optimize import minimize
 
-from conftest import hand_model
+from support import hand_model
 from dexfg_framework.evaluate.penetration import (hand_object_penetration, overlap_volume, self_penetration,
                                                   voxel_centres)
 from dexfg_framework.contact.quality import contact_wrenches, epsilon_quality, grasp_epsilon

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from conftest import REFERENCE, ROOT, requires_reference
+from support import REFERENCE, ROOT, requires_reference
 from dexfg_framework.errors import SpecError
 from dexfg_framework.objects.category import check_category_folder
 from dexfg_framework.objects.mesh import load_mesh_file
