@@ -25,6 +25,6 @@ def versions_line(names: tuple[str, ...] = KEY_PACKAGES) -> str:
 
 def environment_line() -> str:
     """The versions line plus torch's thread count: what every benchmark prints beside its figures."""
-    import torch
+    import torch  # here, not at the top: `dexfg --version` prints the versions without importing torch
 
     return f"{versions_line()}; {torch.get_num_threads()} torch threads"

@@ -4,6 +4,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import trimesh
 
 from dexfg_framework.atomic import atomic_path
 
@@ -69,8 +70,6 @@ def mesh_triangles(mesh, max_faces: int = 12000, edge: float = 0.006) -> np.ndar
     Matplotlib sorts whole triangles by depth and colours them flat, so long thin faces (the
     sides of a cylinder, a phone's flat back) must be split to draw and colour correctly.
     """
-    import trimesh
-
     if len(mesh.faces) > max_faces:
         mesh = mesh.simplify_quadric_decimation(face_count=max_faces)
     v, f = trimesh.remesh.subdivide_to_size(mesh.vertices, mesh.faces, max_edge=edge, max_iter=6)

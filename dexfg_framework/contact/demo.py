@@ -12,13 +12,14 @@ import yaml
 from dexfg_framework.atomic import atomic_write
 from dexfg_framework.contact.posed_hand import PosedHand
 from dexfg_framework.errors import DexfgError, SpecError
+from dexfg_framework.geometry.transforms import as_transform
+from dexfg_framework.objects.mesh import ObjectMesh, load_mesh_file
 from dexfg_framework.specs.demo import DemoSpec
 from dexfg_framework.specs.load import load_spec, read_yaml, yaml_line
 
 if TYPE_CHECKING:  # types only: the registry is wired in above this layer
     from dexfg_framework.hands.model import HandModel
     from dexfg_framework.objects.category import Category
-    from dexfg_framework.objects.mesh import ObjectMesh
     from dexfg_framework.registry.manager import Registry
 
 
@@ -70,8 +71,6 @@ def load_demo(path: Path | str, registry: Registry, category: Category | None = 
     ``category`` (a Category) overrides the registry lookup of the demo's category, e.g. to check
     a folder that is not installed.
     """
-    from dexfg_framework.objects.mesh import ObjectMesh, load_mesh_file
-
     path = Path(path)
     spec = load_spec(path, DemoSpec)
     _, text = read_yaml(path)
@@ -97,7 +96,6 @@ def load_demo(path: Path | str, registry: Registry, category: Category | None = 
     if w is None:
         raise SpecError(f"{path}: wrist: a demonstration by hand {spec.hand!r} needs its wrist pose")
     wrist = torch.as_tensor(np.r_[w.position, w.quaternion_wxyz], dtype=torch.float64)[None]
-    from dexfg_framework.geometry.transforms import as_transform
 
     T = as_transform(wrist, 1, torch.float64, torch.device("cpu"))
     return Demo(spec, path, category, obj, PosedHand.from_model(model, q, T), model, q, T)

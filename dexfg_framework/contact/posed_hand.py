@@ -8,10 +8,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
+import trimesh
 
 from dexfg_framework import canonical
 from dexfg_framework.errors import SpecError
 from dexfg_framework.geometry.sdf import mesh_signed_distance
+from dexfg_framework.hands.render import hand_triangles
 
 if TYPE_CHECKING:
     from dexfg_framework.hands.model import HandModel
@@ -49,7 +51,6 @@ class PosedHand:
             with torch.no_grad():
                 return model.signed_distance(T, torch.as_tensor(x, dtype=torch.float64)[None])[0].numpy()
 
-        from dexfg_framework.hands.render import hand_triangles
 
         tris, _, tri_seg = hand_triangles(model, q, wrist)
         return cls(pts[0].numpy(), nrm[0].numpy(), model.surface.segment.copy(), anchors, list(model.anchor_names),
@@ -77,7 +78,6 @@ class PosedHand:
         if anc.shape != (len(canonical.ANCHOR_NAMES), 3):
             raise SpecError(f"{path}: anchors must be (41, 3) in canonical order (NaN rows for missing), got "
                             f"{anc.shape}")
-        import trimesh
 
         mesh = trimesh.Trimesh(V, F, process=False)
         rng = np.random.default_rng(seed)

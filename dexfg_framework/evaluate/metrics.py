@@ -21,8 +21,12 @@ import numpy as np
 import torch
 
 from dexfg_framework.contact import quality
-from dexfg_framework.evaluate.protocol import SimProtocol
-from dexfg_framework.geometry.transforms import quaternion_to_matrix, rotation_angle
+from dexfg_framework.contact.author import pose_to_wrist
+from dexfg_framework.contact.extract import contact_value
+from dexfg_framework.evaluate.penetration import hand_object_penetration, self_penetration
+from dexfg_framework.evaluate.protocol import SimProtocol, object_displacement, simulate_success
+from dexfg_framework.geometry.transforms import matrix_to_quaternion, quaternion_to_matrix, rotation_angle
+from dexfg_framework.synth.pipeline import Synthesizer
 
 if TYPE_CHECKING:
     from dexfg_framework.hands.model import HandModel
@@ -79,8 +83,6 @@ def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: O
 def final_grasp(model: HandModel, record: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, str]:
     """A record's final grasp: (1, Ja) joints, (1, 4, 4) palm pose, (1, Ja) the servo command that
     holds it (a refined grasp's optimised joints), and which grasp it is."""
-    from dexfg_framework.contact.author import pose_to_wrist
-
     which = "refined" if record.get("refined") else "optimized"
     g = record[which]
     q = model.actuated_from_dict(g["q"], torch.float64)
@@ -92,8 +94,6 @@ class GraspEvaluator:
     """Evaluates the records of one (hand, category): loads the hand, the demo and diffusion once."""
 
     def __init__(self, hand: str, category: str, cfg: EvalConfig = EvalConfig(), registry: Registry | None = None):
-        from dexfg_framework.synth.pipeline import Synthesizer
-
         self.cfg = cfg
         self.syn = Synthesizer(hand, category, registry=registry)
         self.model = self.syn.model
@@ -107,10 +107,6 @@ class GraspEvaluator:
     @torch.no_grad()
     def evaluate(self, record: dict) -> dict:
         """Every metric of one grasp record (see the module docstring)."""
-        from dexfg_framework.contact.extract import contact_value
-        from dexfg_framework.evaluate.penetration import hand_object_penetration, self_penetration
-        from dexfg_framework.evaluate.protocol import object_displacement, simulate_success
-
         t0 = time.perf_counter()
         cfg, model = self.cfg, self.model
         target = self.target(record["instance"])
@@ -120,7 +116,6 @@ class GraspEvaluator:
                "instance": record["instance"], "planner": record.get("planner", "dexfg"), "grasp": which}
         out.update(grasp_quality(model, q, W, obj, cfg))
         demo_q = record.get("demo_wrist", {}).get("quaternion_wxyz")
-        from dexfg_framework.geometry.transforms import matrix_to_quaternion
 
         qw = matrix_to_quaternion(W[0, :3, :3]).numpy()
         out["hand_rotation_distance"] = hand_rotation_distance(qw, demo_q) if demo_q else None

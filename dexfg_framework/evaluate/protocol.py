@@ -23,6 +23,7 @@ import torch
 
 from dexfg_framework.geometry.transforms import rotation_angle
 from dexfg_framework.sim.refine import palm_pose, reset_hand, set_palm
+from dexfg_framework.sim.scene import build_scene
 
 if TYPE_CHECKING:
     from dexfg_framework.hands.model import HandModel
@@ -208,8 +209,6 @@ def object_displacement(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wris
 
 
 def build(model: HandModel, obj: ObjectMesh, cfg: SimProtocol, table_z: float | None):
-    from dexfg_framework.sim.scene import build_scene
-
     mass = cfg.object_density * abs(float(obj.mesh.volume))
     return build_scene(model, obj, object_free=True, gravity=True, timestep=cfg.timestep, friction=cfg.friction,
                        object_mass=mass, table_z=table_z)

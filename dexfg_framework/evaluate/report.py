@@ -18,6 +18,9 @@ import numpy as np
 
 from dexfg_framework.atomic import atomic_write
 from dexfg_framework.evaluate.metrics import EvalConfig, evaluate_records
+from dexfg_framework.optim.losses import LossWeights
+from dexfg_framework.synth.dataset import EVAL_LOCK_FILE, GraspDataset, WriterLock
+from dexfg_framework.synth.pipeline import LOSS_GROUPS
 
 EVAL_FILE = "evaluation.jsonl"
 #: JSON fields of the summary and the metrics they average.
@@ -29,9 +32,6 @@ _FIELD = {"success_rate": "success", "object_displacement": "object_displacement
 
 def method_label(manifest: dict) -> str:
     """A short name for what made a dataset, from its manifest's config."""
-    from dexfg_framework.optim.losses import LossWeights
-    from dexfg_framework.synth.pipeline import LOSS_GROUPS
-
     cfg = manifest.get("config") or {}
     label = f"{cfg.get('planner', 'dexfg')}/{manifest.get('hand')}"
     weights = (cfg.get("optim") or {}).get("weights") or {}
@@ -71,8 +71,6 @@ def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | No
     folder's ``evaluation.jsonl`` is appended to (never rewritten: results of other configs stay)
     under its own lock, so two evaluations of one folder cannot interleave.
     """
-    from dexfg_framework.synth.dataset import EVAL_LOCK_FILE, GraspDataset, WriterLock
-
     h = cfg.hash()
     sets = []
     locks = []

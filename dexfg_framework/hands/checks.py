@@ -8,6 +8,7 @@ import numpy as np
 from dexfg_framework.errors import SpecError
 from dexfg_framework.hands.description import check_hand_folder
 from dexfg_framework.hands.geometry import link_signed_distance_np
+from dexfg_framework.hands.model import HandModel
 from dexfg_framework.specs.load import read_yaml, yaml_line
 
 #: How far an anchor may lie from its link's collision surface, metres.
@@ -16,8 +17,6 @@ ANCHOR_SURFACE_TOLERANCE = 0.003
 
 def check_hand(folder: Path | str) -> list[str]:
     """All problems of a hand folder (empty when it is valid)."""
-    from dexfg_framework.hands.model import HandModel
-
     desc, problems = check_hand_folder(folder)
     if desc is None:
         return problems

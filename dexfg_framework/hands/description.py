@@ -7,6 +7,7 @@ each naming both files where both are involved.
 """
 from __future__ import annotations
 
+import difflib
 import hashlib
 from dataclasses import dataclass
 from pathlib import Path
@@ -134,8 +135,6 @@ def _cross_check(spec: HandSpec, anchors: AnchorFile, urdf: UrdfModel, hand_path
     src = urdf.source.name
 
     def link_problem(path, text, loc, link):
-        import difflib
-
         close = difflib.get_close_matches(link, urdf.links, n=1)
         hint = f"; did you mean {close[0]!r}?" if close else ""
         return f"{_at(path, text, loc)} {'.'.join(map(str, loc))}: link {link!r} is not in {src}{hint}"

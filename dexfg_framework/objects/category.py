@@ -5,6 +5,7 @@ its demonstrations (``demos/*.yaml``), mesh files if any, and trained weights on
 """
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -132,8 +133,6 @@ def check_category_folder(folder: Path | str, generators: dict[str, type], sourc
     if spec.generator is not None:
         cls = generators.get(spec.generator.name)
         if cls is None:
-            import difflib
-
             close = difflib.get_close_matches(spec.generator.name, list(generators), n=1)
             problems.append(f"{at('generator', 'name')} generator.name: no shape generator "
                             f"{spec.generator.name!r} is registered (have {', '.join(sorted(generators))})"

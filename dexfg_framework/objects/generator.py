@@ -20,6 +20,8 @@ from typing import ClassVar
 import numpy as np
 import trimesh
 
+from dexfg_framework.hands.urdf import rpy_to_matrix
+
 
 @dataclass(frozen=True)
 class Param:
@@ -54,8 +56,6 @@ class Volume:
             t = np.clip(((p - p0) @ d) / max(float(d @ d), 1e-18), 0, 1)
             return np.linalg.norm(p - (p0 + t[:, None] * d), axis=1) <= self.radius
         if self.kind == "box":
-            from dexfg_framework.hands.urdf import rpy_to_matrix
-
             R = rpy_to_matrix(self.rpy)
             local = (p - np.asarray(self.a)) @ R
             return np.all(np.abs(local) <= np.asarray(self.b), axis=1)

@@ -19,7 +19,7 @@ import trimesh
 from dexfg_framework.atomic import atomic_path
 from dexfg_framework.errors import SpecError
 from dexfg_framework.geometry.sdf import SDFGrid, mesh_signed_distance
-from dexfg_framework.objects.generator import Region
+from dexfg_framework.objects.generator import Region, Volume
 
 log = logging.getLogger(__name__)
 
@@ -144,7 +144,6 @@ class ObjectMesh:
         """A copy scaled by ``s`` about the origin (keypoints and regions scale too)."""
         if s == 1.0:
             return self
-        from dexfg_framework.objects.generator import Volume
 
         def sv(v: Volume) -> Volume:
             return Volume(v.kind, tuple(x * s for x in v.a), tuple(x * s for x in v.b), v.radius * s, v.rpy)

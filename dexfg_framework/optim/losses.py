@@ -26,6 +26,7 @@ and contact map (sigmoid of 2d, d in cm). Every term can be switched off by a ze
 from __future__ import annotations
 
 from dataclasses import dataclass
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import torch
@@ -59,8 +60,6 @@ class LossWeights:
 
     def without(self, *names: str) -> LossWeights:
         """A copy with the named weights set to 0 (ablations)."""
-        from dataclasses import replace
-
         return replace(self, **{n: 0.0 for n in names})
 
 

@@ -9,14 +9,18 @@ another instance this way.
 """
 from __future__ import annotations
 
+import hashlib
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
 from scipy.spatial import cKDTree
+import trimesh
 
 from dexfg_framework.errors import DexfgError
+from dexfg_framework.objects.mesh import cached_arrays, content_key
+from dexfg_framework.shape.infer import infer_code_for_mesh, trained_config
 from dexfg_framework.shape.model import ShapeModel
 
 if TYPE_CHECKING:
@@ -67,10 +71,6 @@ class Correspondence:
         """Infer ``obj``'s code (deterministic under the seed), memoised on disk by the network's
         weights and training settings, the mesh, the steps, the seed and the template instance
         (DEXFG_CACHE/codes)."""
-        import hashlib
-
-        from dexfg_framework.objects.mesh import cached_arrays, content_key
-        from dexfg_framework.shape.infer import infer_code_for_mesh, trained_config
 
         h = hashlib.sha256()
         for t in self.model.state_dict().values():
@@ -111,8 +111,6 @@ class Correspondence:
 
     def _refine(self, obj, x: np.ndarray, u: np.ndarray, steps: int) -> np.ndarray:
         """Move ``x`` along ``obj``'s surface to bring W(x) closer to ``u`` (projected gradient)."""
-        import trimesh
-
         code = self.code(obj)
         target = torch.as_tensor(u, dtype=torch.float32)
         xt = torch.as_tensor(x, dtype=torch.float32)

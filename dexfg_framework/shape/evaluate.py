@@ -15,8 +15,11 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.spatial import cKDTree
+import torch
 
 from dexfg_framework.errors import DexfgError
+from dexfg_framework.shape.infer import trained_config
+from dexfg_framework.shape.register import RegistrationConfig, registration_to
 
 if TYPE_CHECKING:
     from dexfg_framework.objects.category import Category
@@ -38,9 +41,6 @@ def bbox_transfer(src: ObjectMesh, points: np.ndarray, dst: ObjectMesh, n_candid
 def registration_transfer(src: ObjectMesh, points: np.ndarray, dst: ObjectMesh, cfg=None, seed: int = 0,
                           n_candidates: int = 30_000) -> np.ndarray:
     """(N, 3) points of ``src`` -> ``dst`` through a registration of ``dst`` onto ``src`` (cached)."""
-    import torch
-
-    from dexfg_framework.shape.register import RegistrationConfig, registration_to
 
     field = registration_to(dst, src, cfg or RegistrationConfig(), seed)
     cand, _ = dst.sample_surface(n_candidates, seed + 101)
@@ -61,8 +61,6 @@ def evaluate_keypoints(category: Category, corr, instances: list[int] | None = N
     ``registration_baseline`` (same keys), ``per_keypoint`` mean relative errors and
     ``per_instance`` details.
     """
-    from dexfg_framework.shape.infer import trained_config
-
     made = trained_config(corr.model)
     src = category.instance(0)
     names = [k for k in category.spec.keypoints if k in src.keypoints]

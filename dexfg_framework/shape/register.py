@@ -21,6 +21,7 @@ import numpy as np
 import torch
 
 from dexfg_framework.errors import DexfgError
+from dexfg_framework.objects.mesh import cached_arrays, content_key
 
 if TYPE_CHECKING:
     from dexfg_framework.objects.mesh import ObjectMesh
@@ -139,8 +140,6 @@ def register(src: ObjectMesh, dst: ObjectMesh, cfg: RegistrationConfig = Registr
 
 def registration_to(src: ObjectMesh, dst: ObjectMesh, cfg: RegistrationConfig = RegistrationConfig(), seed: int = 0) -> Registration:
     """:func:`register`, memoised on disk (DEXFG_CACHE/registrations) by both meshes, the settings and seed."""
-    from dexfg_framework.objects.mesh import cached_arrays, content_key
-
     key = content_key([src.mesh, dst.mesh], f"{sorted(asdict(cfg).items())},{seed},v1")
     return Registration.from_arrays(cached_arrays("registrations", key,
                                                   lambda: register(src, dst, cfg, seed).to_arrays()))

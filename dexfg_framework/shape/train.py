@@ -35,6 +35,7 @@ import hashlib
 import json
 import time
 from dataclasses import asdict, dataclass, field
+from dataclasses import fields
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
@@ -97,8 +98,6 @@ def train_config_for(category: Category, **overrides) -> TrainConfig:
 
 def config_from_dict(settings: dict, where: str = "shape_training") -> TrainConfig:
     """A TrainConfig from a flat mapping (``samples``, ``model``, ``registration`` may be nested mappings)."""
-    from dataclasses import fields
-
     def build(cls, values: dict, prefix: str):
         defaults = cls()
         known = sorted(f.name for f in fields(cls))

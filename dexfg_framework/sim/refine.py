@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import torch
 
+from dexfg_framework.errors import DexfgError
 from dexfg_framework.sim.scene import build_scene
 
 if TYPE_CHECKING:
@@ -124,8 +125,6 @@ def refine_grasp(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torc
             mujoco.mj_step(m, d)
         return _result(m, d, idx, model, pen_before, t0)
     if cfg.mode != "approach":
-        from dexfg_framework.errors import DexfgError
-
         raise DexfgError(f"refinement mode {cfg.mode!r}: choose reset or approach")
     # start: backed off along the palm normal, fingers part open
     q_open = model.clamp(model.named_pose("open", torch.float64))[0].numpy()

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
+import trimesh
 
 from dexfg_framework.objects.mesh import cached_arrays, content_key
 
@@ -177,8 +178,6 @@ def build_scene(model: HandModel, obj: ObjectMesh, object_free: bool = False, gr
     pieces = convex_pieces(obj.mesh)
     vols = []
     for v, f in pieces:
-        import trimesh
-
         vols.append(abs(trimesh.Trimesh(v, f, process=False).volume) or 1e-9)
     density = object_mass / max(sum(vols), 1e-12)
     obj_assets, obj_geoms = [], []

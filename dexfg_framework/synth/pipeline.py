@@ -17,13 +17,23 @@ from typing import Any, Callable, Literal, TYPE_CHECKING
 
 import torch
 
+from dexfg_framework import __version__
+from dexfg_framework.contact.demo import load_demo
+from dexfg_framework.contact.extract import extract_contact
+from dexfg_framework.contact.posed_hand import PosedHand
+from dexfg_framework.contact.render import render_grasp_views
 from dexfg_framework.errors import DexfgError
-from dexfg_framework.retarget.mapping import (MappingConfig, direct_joint_angles, finger_assignment,
-                                               finger_contact_counts, map_grasp)
-from dexfg_framework.sim.refine import RefineConfig
-from dexfg_framework.optim.losses import LossWeights
+from dexfg_framework.geometry.transforms import matrix_to_quaternion
+from dexfg_framework.optim.losses import LossWeights, grasp_losses
 from dexfg_framework.optim.optimize import OptimConfig
 from dexfg_framework.optim.target import make_target
+from dexfg_framework.planners.base import PlanProblem
+from dexfg_framework.registry import get_registry
+from dexfg_framework.retarget.mapping import (MappingConfig, direct_joint_angles, finger_assignment,
+                                              finger_contact_counts, map_grasp)
+from dexfg_framework.shape.correspond import Correspondence, diffuse_contact
+from dexfg_framework.sim.refine import RefineConfig, refine_grasp
+from dexfg_framework.synth.dataset import GraspDataset, WriterLock, check_output_folder
 
 if TYPE_CHECKING:
     from dexfg_framework.contact.extract import ContactMaps
@@ -53,8 +63,6 @@ class SynthConfig:
 
 
 def _pose(W: torch.Tensor) -> dict:
-    from dexfg_framework.geometry.transforms import matrix_to_quaternion
-
     W = W.detach().double()
     return {"position": [round(float(x), 6) for x in W[0, :3, 3]],
             "quaternion_wxyz": [round(float(x), 6) for x in matrix_to_quaternion(W[0, :3, :3])],
@@ -74,10 +82,6 @@ class Synthesizer:
     def __init__(self, hand: str, category: str, config: SynthConfig = SynthConfig(),
                  registry: Registry | None = None,
                  device: str | torch.device = "cpu"):
-        from dexfg_framework.contact.demo import load_demo
-        from dexfg_framework.contact.extract import extract_contact
-        from dexfg_framework.registry import get_registry
-
         self.device = resolve_device(device)
         self.registry = registry or get_registry()
         self.cfg = config
@@ -98,8 +102,6 @@ class Synthesizer:
     @property
     def correspondence(self):
         if self._corr is None:
-            from dexfg_framework.shape.correspond import Correspondence
-
             self._corr = Correspondence.for_category(self.category)
         return self._corr
 
@@ -107,7 +109,6 @@ class Synthesizer:
         """The demonstration's contact maps on ``obj`` (diffused unless it is the demo's own)."""
         if obj.name == self.demo.object.name:
             return self.maps
-        from dexfg_framework.shape.correspond import diffuse_contact
 
         return diffuse_contact(self.maps, self.demo.object, obj, self.correspondence)
 
@@ -149,9 +150,6 @@ class Synthesizer:
 
     def synthesize_object(self, instance, render: str | Path | None = None) -> list[dict]:
         """``config.grasps`` grasp records for an instance, best first (``render``: PNG of the best)."""
-        from dexfg_framework.planners.base import PlanProblem
-        from dexfg_framework.optim.losses import grasp_losses
-
         t0 = time.perf_counter()
         obj = self.category.instance(instance)
         maps = self.contact_for(obj)
@@ -195,8 +193,6 @@ class Synthesizer:
             record["optimized"] = {"q": aq, "q_full": fq, "wrist": _pose(W_opt)}
             q_final, W_final = q_opt, W_opt
             if self.cfg.refine:
-                from dexfg_framework.sim.refine import refine_grasp
-
                 rr = refine_grasp(self.model, target.obj, q_opt.cpu(), W_opt.cpu(), self.cfg.refinement)
                 t_refine += rr.seconds
                 aq, fq = _joints(self.model, rr.q)
@@ -208,9 +204,6 @@ class Synthesizer:
             else:
                 record["refined"] = None
             if render and k == 0:
-                from dexfg_framework.contact.posed_hand import PosedHand
-                from dexfg_framework.contact.render import render_grasp_views
-
                 hand = PosedHand.from_model(self.model, q_final.double().cpu(), W_final.double().cpu())
                 render_grasp_views(target.obj, hand, render, title=f"{self.model.name} ({self.cfg.planner}) on "
                                    f"{obj.name} ({'refined' if self.cfg.refine else 'optimised'})")
@@ -256,9 +249,6 @@ def synthesize(hand: str, category: str, out: str | Path, instances: list | None
     skipped. ``device``: where the optimisation runs (records agree across devices up to float
     rounding; the mapping and MuJoCo refinement stay on the CPU). Returns the GraspDataset (its lock
     released)."""
-    from dexfg_framework import __version__
-    from dexfg_framework.synth.dataset import GraspDataset, WriterLock, check_output_folder
-
     check_output_folder(out, {"category": category, "config_hash": config.hash()})
     lock = lock if lock is not None and lock.held else WriterLock(out).acquire()
     try:
