@@ -359,7 +359,10 @@ class GraspDataset:
         self.close()
 
     def _shard_files(self) -> list[Path]:
-        return sorted(self.shards.glob("shard-*.jsonl")) if self.shards.is_dir() else []
+        """The shard files in order (``shard-NNNNN.jsonl``; other names are not this dataset's)."""
+        if not self.shards.is_dir():
+            return []
+        return sorted(p for p in self.shards.glob("shard-*.jsonl") if p.stem[len("shard-"):].isdigit())
 
     def _repair(self) -> None:
         """Move every damaged line of every shard to the shard's quarantine file (writers only)."""
