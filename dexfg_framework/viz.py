@@ -35,7 +35,7 @@ def panel(fig, k: int, n: int, label: str, elev: float, azim: float, tris: np.nd
 
     Panel ``k`` of ``n`` laid out in ``rows`` rows.
     """
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # lazy: plotting, only when a picture is asked for
 
     ax = fig.add_subplot(rows, -(-n // rows), k + 1, projection="3d", computed_zorder=False)
     ax.view_init(elev=elev, azim=azim)
@@ -53,7 +53,7 @@ def panel(fig, k: int, n: int, label: str, elev: float, azim: float, tris: np.nd
 
 def save_figure(fig, out: str | Path, dpi: int) -> Path:
     """Write the figure to ``out`` atomically (a temporary file, then a rename)."""
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: plotting, only when a picture is asked for
 
     out = Path(out)
     try:

@@ -74,11 +74,13 @@ def _target_points(model, key: str):
         if len(idx) == 0:
             raise DexfgError(f"hand {model.name!r} has no surface on segment {key!r}")
         # an evenly spread subset is enough to find the segment's closest point, and much cheaper
-        return "segment", torch.as_tensor(idx[np.linspace(0, len(idx) - 1, min(len(idx), _SEGMENT_SAMPLES)).astype(int)])
+        pick = np.linspace(0, len(idx) - 1, min(len(idx), _SEGMENT_SAMPLES)).astype(int)
+        return "segment", torch.as_tensor(idx[pick])
     raise DexfgError(f"target {key!r} is neither a canonical anchor nor a segment of hand {model.name!r}")
 
 
-def author_grasp(model: HandModel, obj: ObjectMesh, targets: dict[str, str], q_start: torch.Tensor, wrist_start: torch.Tensor,
+def author_grasp(model: HandModel, obj: ObjectMesh, targets: dict[str, str], q_start: torch.Tensor,
+                 wrist_start: torch.Tensor,
                  cfg: AuthorConfig = AuthorConfig()) -> AuthorResult:
     """Optimise the demonstrator hand's pose so ``targets`` (segment/anchor -> region) touch the object.
 

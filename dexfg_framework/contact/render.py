@@ -54,16 +54,17 @@ def _hand_faces(hand):
     return hand.triangles, cols
 
 
-def render_contact(maps: ContactMaps, obj: ObjectMesh, hand: PosedHand, out: str | Path, title: str = "", size: float = 4.0) -> Path:
+def render_contact(maps: ContactMaps, obj: ObjectMesh, hand: PosedHand, out: str | Path, title: str = "",
+                   size: float = 4.0) -> Path:
     """Render demo + contact map + knuckle-level map of ``maps`` (ContactMaps) to a PNG.
 
     With ``hand`` None (maps diffused to another instance, where no hand was posed) the
     panels are the contact map and the knuckle-level map from the contact side and the far side.
     """
-    import matplotlib
+    import matplotlib  # lazy: plotting, only when a picture is asked for
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: plotting, only when a picture is asked for
     from matplotlib.patches import Patch
 
     obj_tris = mesh_triangles(obj.mesh)
@@ -113,10 +114,10 @@ def render_grasp_views(obj: ObjectMesh, hand: PosedHand, out: str | Path, title:
     Object frame axes are drawn as plot axes (x right at azimuth -90, z up), so the same
     views serve every category; the object is drawn half-transparent-grey, the hand in segment colours.
     """
-    import matplotlib
+    import matplotlib  # lazy: plotting, only when a picture is asked for
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: plotting, only when a picture is asked for
     from matplotlib.patches import Patch
 
     obj_tris = mesh_triangles(obj.mesh)
@@ -147,10 +148,10 @@ def render_knuckle_maps(items: list[tuple[str, ContactMaps, ObjectMesh]], out: s
     ``items``: (label, ContactMaps, ObjectMesh) per panel, the first (the demonstrated one)
     choosing the camera; used to show a demonstration diffused across a category.
     """
-    import matplotlib
+    import matplotlib  # lazy: plotting, only when a picture is asked for
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: plotting, only when a picture is asked for
     from matplotlib.patches import Patch
 
     elev, azim = _contact_camera(items[0][1])
@@ -180,10 +181,10 @@ def render_grasp_grid(items: list[tuple[str, ObjectMesh, PosedHand]], out: str |
 
     ``items``: (label, ObjectMesh, PosedHand) per column.
     """
-    import matplotlib
+    import matplotlib  # lazy: plotting, only when a picture is asked for
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: plotting, only when a picture is asked for
 
     n, rows = len(items), len(views)
     fig = plt.figure(figsize=(n * size, rows * size + 0.5), dpi=dpi)

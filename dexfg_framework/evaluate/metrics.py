@@ -75,7 +75,8 @@ def functionality(touched: np.ndarray, demo: np.ndarray) -> tuple[float, float]:
     return float(precision), float(recall)
 
 
-def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: ObjectMesh, cfg: EvalConfig = EvalConfig()) -> dict:
+def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: ObjectMesh,
+                  cfg: EvalConfig = EvalConfig()) -> dict:
     """eps-quality of grasp (1, Ja) ``q`` at (1, 4, 4) ``wrist`` on ``obj`` and its number of contacts."""
     return quality.grasp_quality(model, q, wrist, obj, cfg.quality_settings())
 
@@ -170,7 +171,7 @@ def evaluate_records(records: list[dict], cfg: EvalConfig = EvalConfig(), worker
                 done(res)
             yield res
         return
-    import multiprocessing as mp
+    import multiprocessing as mp  # lazy: only for worker pools
 
     ctx = mp.get_context("spawn")  # torch and MuJoCo are not fork-safe
     with ctx.Pool(workers) as pool:

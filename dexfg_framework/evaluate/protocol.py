@@ -80,7 +80,7 @@ def _object_pose(d, idx) -> tuple[np.ndarray, np.ndarray]:
 def _reset(m, idx, model, q: torch.Tensor, wrist: torch.Tensor, q_command: torch.Tensor | None):
     """MjData with the hand placed at (1, Ja) ``q`` and palm pose (1, 4, 4) ``wrist``, its weld target
     there and its servos at ``q_command`` (default ``q``). Returns (data, command, palm) as numpy."""
-    import mujoco
+    import mujoco  # lazy: MuJoCo, only when simulating
 
     qa = q.detach().double()[0].numpy()
     qc = qa if q_command is None else q_command.detach().double()[0].numpy()
@@ -98,7 +98,8 @@ def _rot(axis: int, angle: float) -> np.ndarray:
     return R
 
 
-def simulate_success(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torch.Tensor, cfg: SimProtocol = SimProtocol(),
+def simulate_success(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torch.Tensor,
+                     cfg: SimProtocol = SimProtocol(),
                      q_command: torch.Tensor | None = None) -> dict:
     """Run the SR protocol on grasp (1, Ja) ``q`` at palm pose (1, 4, 4) ``wrist`` (object frame).
 
@@ -109,7 +110,7 @@ def simulate_success(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: 
     Returns ``success`` (bool), ``failed_phase`` (None, "squeeze", "lift", "shake_tx", ...),
     ``max_drift_cm``, ``max_tilt_deg`` and ``lifted_cm``.
     """
-    import mujoco
+    import mujoco  # lazy: MuJoCo, only when simulating
 
     table_z = float(obj.mesh.bounds[0, 2]) - 1e-4
     m, idx = build(model, obj, cfg, table_z)
@@ -194,11 +195,12 @@ def simulate_success(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: 
     return out
 
 
-def object_displacement(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torch.Tensor, cfg: SimProtocol = SimProtocol(),
+def object_displacement(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torch.Tensor,
+                        cfg: SimProtocol = SimProtocol(),
                         q_command: torch.Tensor | None = None) -> float:
     """Displacement (cm) of the object's centre of mass after ``od_seconds`` under gravity, the hand
     fixed at the grasp (servos holding ``q_command``, default ``q``)."""
-    import mujoco
+    import mujoco  # lazy: MuJoCo, only when simulating
 
     m, idx = build(model, obj, cfg, None)
     d, *_ = _reset(m, idx, model, q, wrist, q_command)

@@ -196,10 +196,10 @@ def csv_table(summary: dict) -> str:
 
 def plots(summary: dict, results: list[dict], out_dir: Path) -> list[Path]:
     """Per-category SR bars and penetration-depth histograms (PNG); returns the files."""
-    import matplotlib
+    import matplotlib  # lazy: plotting, only when a picture is asked for
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: plotting, only when a picture is asked for
 
     out_dir.mkdir(parents=True, exist_ok=True)
     methods = list(summary["methods"])

@@ -53,7 +53,7 @@ def mesh_signed_distance(points, vertices, faces) -> np.ndarray:
     Returns:
         (N,) float64 numpy array, metres, negative inside.
     """
-    import igl
+    import igl  # lazy: libigl, only for exact distances
 
     P = np.ascontiguousarray(np.asarray(points, dtype=np.float64).reshape(-1, 3))
     V = np.ascontiguousarray(np.asarray(vertices, dtype=np.float64))

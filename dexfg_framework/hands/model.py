@@ -52,7 +52,7 @@ class HandModel:
     """
 
     def __init__(self, description: HandDescription, seed: int = 0, surface_points: int | None = None):
-        import pytorch_kinematics as pk
+        import pytorch_kinematics as pk  # lazy: its import pulls in much of torch's stack
 
         self.description = description
         self.spec = description.spec

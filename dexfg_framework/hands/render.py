@@ -45,10 +45,10 @@ def hand_triangles(model: HandModel, q: torch.Tensor, wrist=None) -> tuple[np.nd
 def render_hand(model: HandModel, q: torch.Tensor, out: str | Path, title: str | None = None,
                 show_anchors: bool = True, size: float = 4.0) -> Path:
     """Render a hand in configuration ``q`` (1, Ja) to a PNG with three views; returns the path."""
-    import matplotlib
+    import matplotlib  # lazy: plotting, only when a picture is asked for
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: plotting, only when a picture is asked for
     from matplotlib.patches import Patch
 
     tris, cols, _ = hand_triangles(model, q)
@@ -78,10 +78,10 @@ def render_hand(model: HandModel, q: torch.Tensor, out: str | Path, title: str |
 
 def render_canonical_hand(model: HandModel, out: str | Path, size: float = 5.0) -> Path:
     """The canonical hand picture: segments in colour, every anchor labelled (palm and back views)."""
-    import matplotlib
+    import matplotlib  # lazy: plotting, only when a picture is asked for
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: plotting, only when a picture is asked for
 
     # fingers spread apart so that every label has room (joints not in the model are ignored)
     spread = {"index_mcp_abd": 0.3, "middle_mcp_abd": 0.08, "ring_mcp_abd": -0.15, "little_mcp_abd": -0.4}

@@ -111,7 +111,7 @@ def resolve_description(path: Path, xacro_args: dict[str, str] | None = None) ->
     if not path.is_file():
         raise SpecError(f"{path}: description file not found")
     if path.suffix == ".xacro":
-        import xacro
+        import xacro  # lazy: xacro, only for .xacro files
 
         mappings = {"dexfg_xacro_dir": str(_XACRO_DIR)}
         mappings.update(xacro_args or {})

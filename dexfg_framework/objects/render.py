@@ -28,10 +28,10 @@ def _object_triangles(obj) -> tuple[np.ndarray, np.ndarray]:
 
 def render_object(obj: ObjectMesh, out: str | Path, title: str | None = None, size: float = 4.0) -> Path:
     """Render a generated object / ObjectMesh (``mesh``, ``keypoints``, ``regions``) from three sides."""
-    import matplotlib
+    import matplotlib  # lazy: plotting, only when a picture is asked for
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: plotting, only when a picture is asked for
     from matplotlib.patches import Patch
 
     tris, cols = _object_triangles(obj)

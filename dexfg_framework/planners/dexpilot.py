@@ -44,7 +44,7 @@ class DexPilotConfig:
 def dexpilot_retarget(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_map: dict[str, str],
                       cfg: DexPilotConfig = DexPilotConfig()) -> tuple[torch.Tensor, dict]:
     """(1, Ja) robot joints retargeted from the human's (1, Jh) by DexPilot's cost, and figures."""
-    import nlopt
+    import nlopt  # lazy: NLopt, only when solving
 
     dt = torch.float64
     beta = robot.spec.object_scale if cfg.beta is None else cfg.beta

@@ -46,13 +46,13 @@ def dexfg_register_object_categories() -> list[Path]:
 
 @hookimpl
 def dexfg_register_shape_generators() -> list[type]:
-    from dexfg_framework.objects.generators import BUILTIN_GENERATORS
+    from dexfg_framework.objects.generators import BUILTIN_GENERATORS  # lazy: plugin parts load on demand
 
     return list(BUILTIN_GENERATORS)
 
 
 @hookimpl
 def dexfg_register_planners() -> list[type]:
-    from dexfg_framework.planners import BUILTIN_PLANNERS
+    from dexfg_framework.planners import BUILTIN_PLANNERS  # lazy: plugin parts load on demand
 
     return list(BUILTIN_PLANNERS)

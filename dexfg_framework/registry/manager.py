@@ -96,7 +96,7 @@ class Registry:
     def hands(self) -> dict:
         """name -> :class:`~dexfg_framework.hands.description.HandDescription`, sorted by name."""
         if "hands" not in self._cache:
-            from dexfg_framework.hands.description import load_hand_folder
+            from dexfg_framework.hands.description import load_hand_folder  # lazy: plugin parts load on demand
 
             self._cache["hands"] = self._load_folders(
                 "hand", "dexfg_register_hands", "DEXFG_HAND_PATH", hand_folders,
@@ -107,7 +107,7 @@ class Registry:
         """name -> (plugin, folder) of every hand, from each hand.yaml's ``name`` alone (fast: no
         URDF, no checks); a folder whose name cannot be read is loaded in full to report why."""
         if "hand_folders" not in self._cache:
-            import yaml
+            import yaml  # lazy: only when names are read from hand.yaml
 
             entries = self._collect("dexfg_register_hands")
             for path in os.environ.get("DEXFG_HAND_PATH", "").split(os.pathsep):
@@ -155,7 +155,7 @@ class Registry:
         """The :class:`~dexfg_framework.hands.model.HandModel` of hand ``name`` (built once per registry)."""
         models = self._cache.setdefault("hand_models", {})
         if name not in models:
-            from dexfg_framework.hands.model import HandModel
+            from dexfg_framework.hands.model import HandModel  # lazy: plugin parts load on demand
 
             models[name] = HandModel(self.hand(name))
         return models[name]
@@ -179,7 +179,7 @@ class Registry:
     def generators(self) -> dict[str, type]:
         """name -> procedural shape generator class."""
         if "generators" not in self._cache:
-            from dexfg_framework.objects.generator import ShapeGenerator
+            from dexfg_framework.objects.generator import ShapeGenerator  # lazy: plugin parts load on demand
 
             self._cache["generators"] = self._load_classes("shape generator", "dexfg_register_shape_generators",
                                                            ShapeGenerator)
@@ -188,7 +188,7 @@ class Registry:
     def planners(self) -> dict[str, type]:
         """name -> grasp planner class (DexFG's own and the baselines, plus any plugin's), sorted by name."""
         if "planners" not in self._cache:
-            from dexfg_framework.planners.base import Planner
+            from dexfg_framework.planners.base import Planner  # lazy: plugin parts load on demand
 
             self._cache["planners"] = dict(sorted(self._load_classes("planner", "dexfg_register_planners",
                                                                      Planner).items()))
@@ -201,7 +201,7 @@ class Registry:
     def categories(self) -> dict:
         """name -> :class:`~dexfg_framework.objects.category.Category`, sorted by name."""
         if "categories" not in self._cache:
-            from dexfg_framework.objects.category import load_category_folder
+            from dexfg_framework.objects.category import load_category_folder  # lazy: plugin parts load on demand
 
             gens = self.generators()
             self._cache["categories"] = self._load_folders(
@@ -223,7 +223,7 @@ def get_registry(load_entrypoints: bool = True) -> Registry:
     for n in disabled:
         pm.set_blocked(n)
     if not load_entrypoints:
-        from dexfg_framework.registry import builtin
+        from dexfg_framework.registry import builtin  # lazy: plugin parts load on demand
 
         reg.register(builtin, "builtin")
         return reg

@@ -102,7 +102,7 @@ def map_grasp(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_
     robot grasps the object scaled by that factor. ``start``: (1, Ja) robot joints SLSQP starts
     from (clamped to the limits); default the direct joint mapping.
     """
-    import nlopt
+    import nlopt  # lazy: NLopt, only when solving
 
     t0 = time.perf_counter()
     dtype = torch.float64

@@ -149,7 +149,7 @@ class ShapeModel(nn.Module):
     # ------------------------------------------------------------------ files
     def save(self, path: str | Path, extra: dict | None = None) -> Path:
         """Write the weights and their metadata to a safetensors file, atomically."""
-        from safetensors.torch import save_file
+        from safetensors.torch import save_file  # lazy: only when weights are read or written
 
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -164,7 +164,7 @@ class ShapeModel(nn.Module):
     @classmethod
     def load(cls, path: str | Path, device="cpu") -> ShapeModel:
         """Read a file written by :meth:`save` (safetensors: no code is unpickled)."""
-        from safetensors import SafetensorError
+        from safetensors import SafetensorError  # lazy: only when weights are read or written
         from safetensors.torch import load_file, safe_open
 
         path = Path(path)

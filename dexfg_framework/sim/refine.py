@@ -65,7 +65,7 @@ def _penetration(m, d, idx) -> tuple[float, int]:
 
 def _root_pose(model, W_palm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Position and wxyz quaternion of the hand's root body for palm pose (4, 4) ``W_palm``."""
-    import mujoco
+    import mujoco  # lazy: MuJoCo, only when simulating
 
     T_root = W_palm @ np.linalg.inv(model.T_root_palm)
     q = np.zeros(4)
@@ -80,7 +80,7 @@ def set_palm(m, d, idx, model, W_palm: np.ndarray) -> None:
 
 def _place_hand(m, d, idx, model, q: np.ndarray, W_palm: np.ndarray) -> None:
     """Put the hand kinematically at actuated joints (Ja,) ``q`` and palm pose ``W_palm``."""
-    import mujoco
+    import mujoco  # lazy: MuJoCo, only when simulating
 
     d.qpos[idx.hand_joint_qpos] = model.full_joint_angles(torch.as_tensor(q)[None])[0].numpy()
     root_q = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "h_free")]
@@ -90,7 +90,7 @@ def _place_hand(m, d, idx, model, q: np.ndarray, W_palm: np.ndarray) -> None:
 def reset_hand(m, d, idx, model: HandModel, q: np.ndarray, W_palm: np.ndarray, ctrl: np.ndarray) -> None:
     """Reset ``d`` with the hand at actuated joints (Ja,) ``q`` and palm pose (4, 4) ``W_palm``, its weld
     target there and its servos commanded to ``ctrl``; kinematics computed."""
-    import mujoco
+    import mujoco  # lazy: MuJoCo, only when simulating
 
     mujoco.mj_resetData(m, d)
     _place_hand(m, d, idx, model, q, W_palm)
@@ -108,7 +108,7 @@ def palm_pose(m, d, idx, model) -> np.ndarray:
 
 def refine_grasp(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torch.Tensor, cfg: RefineConfig = RefineConfig()) -> RefineResult:
     """Attempt the grasp (1, Ja) ``q`` at palm pose (1, 4, 4) ``wrist`` on the static ``obj``."""
-    import mujoco
+    import mujoco  # lazy: MuJoCo, only when simulating
 
     t0 = time.perf_counter()
     m, idx = build_scene(model, obj, object_free=False, gravity=False, timestep=cfg.timestep)

@@ -34,7 +34,7 @@ def _fmt(v) -> str:
 
 
 def _quat_wxyz(R: np.ndarray) -> np.ndarray:
-    import mujoco
+    import mujoco  # lazy: MuJoCo, only when simulating
 
     q = np.zeros(4)
     mujoco.mju_mat2Quat(q, np.ascontiguousarray(R, dtype=np.float64).reshape(-1))
@@ -171,7 +171,7 @@ def build_scene(model: HandModel, obj: ObjectMesh, object_free: bool = False, gr
     through it: grasps are evaluated without the arm and its motion planning). The hand's bodies
     are gravity-compensated (an arm would hold them); the object is not.
     """
-    import mujoco
+    import mujoco  # lazy: MuJoCo, only when simulating
 
     assets, hand_body, equality, tail = hand_mjcf(model)
     fr = model.spec.mujoco.friction if friction is None else (friction, 0.005, 0.0001)

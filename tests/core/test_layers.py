@@ -146,6 +146,30 @@ def test_no_upward_import():
     assert upward_imports(import_graph()) == []
 
 
+def uncommented_lazy_imports() -> list[str]:
+    """Imports inside functions with no comment saying why, outside the CLI (whose commands import
+    lazily by design, as cli/__init__.py says) and the root facade."""
+    out = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        name = module_name(path)
+        if part_of(name) in ("cli", "dexfg_framework"):
+            continue
+        text = path.read_text()
+        lines = text.splitlines()
+        tree = ast.parse(text)
+        top = {id(n) for n in tree.body}
+        skip = _type_checking_nodes(tree)
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.Import, ast.ImportFrom)) and id(node) not in top and id(node) not in skip:
+                if "#" not in lines[node.end_lineno - 1] and "#" not in lines[node.lineno - 2]:
+                    out.append(f"{name}:{node.lineno} {lines[node.lineno - 1].strip()}")
+    return out
+
+
+def test_imports_inside_functions_say_why():
+    assert uncommented_lazy_imports() == []
+
+
 def test_the_checks_see_a_cycle_and_an_upward_import():
     graph = {"dexfg_framework.hands.model": {"dexfg_framework.registry": "function"},
              "dexfg_framework.registry": {"dexfg_framework.hands.model": "top"}}
