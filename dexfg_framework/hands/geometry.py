@@ -100,8 +100,8 @@ def _load_mesh(g: Geometry, link: str, source) -> trimesh.Trimesh:
     ext = float(mesh.extents.max())
     if ext > _MAX_LINK_EXTENT:
         raise SpecError(
-            f"{source}: line {g.line} link {link!r}: mesh {g.mesh_path.name if g.mesh_path else '?'} is {ext:.3g} units across, too big "
-            f"for a hand link in metres; it looks like millimetres: add scale=\"0.001 0.001 0.001\"")
+            f"{source}: line {g.line} link {link!r}: mesh {g.mesh_path.name if g.mesh_path else '?'} is "
+            f"{ext:.3g} units across, too big for a hand link in metres; it looks like millimetres: add scale=\"0.001 0.001 0.001\"")
     return mesh
 
 

@@ -268,8 +268,8 @@ def parse_urdf(xml: str, source: Path, base_dir: Path | None = None) -> UrdfMode
             mult = _floats(m_el.get("multiplier", "1"), 1, "mimic multiplier", where)[0]
             off = _floats(m_el.get("offset", "0"), 1, "mimic offset", where)[0]
             mimic = (leader, mult, off)
-        joints[name] = JointInfo(name, jtype, parent, child, (axis[0], axis[1], axis[2]), _origin(j_el, where), lower, upper,
-                                 effort, mimic, j_el.sourceline)
+        joints[name] = JointInfo(name, jtype, parent, child, (axis[0], axis[1], axis[2]), _origin(j_el, where),
+                                 lower, upper, effort, mimic, j_el.sourceline)
     for j in joints.values():
         if j.mimic is not None and (j.mimic[0] not in joints or joints[j.mimic[0]].type == "fixed"):
             raise SpecError(f"{source}: line {j.line} joint {j.name!r}: mimic joint {j.mimic[0]!r} "

@@ -104,8 +104,9 @@ class Category:
         m = self.spec.meshes[i - n_gen]
         where = f"{self.folder / CATEGORY_FILE} meshes[{i - n_gen}].file"
         mesh, warnings = load_mesh_file(self.folder / m.file, m.scale, where)
-        regions = {name: Region(name, tuple(Volume(v.kind, tuple(v.a), tuple(v.b), v.radius, (v.rpy[0], v.rpy[1], v.rpy[2]))
-                                            for v in vols)) for name, vols in m.regions.items()}
+        regions = {name: Region(name, tuple(Volume(v.kind, tuple(v.a), tuple(v.b), v.radius,
+                                                   (v.rpy[0], v.rpy[1], v.rpy[2])) for v in vols))
+                   for name, vols in m.regions.items()}
         return ObjectMesh(m.name, mesh, self.name, i, {k: np.asarray(v, dtype=float) for k, v in m.keypoints.items()},
                           regions, {}, warnings)
 

@@ -64,8 +64,8 @@ class OptimResult:
         return int(bad[-1] + 1) if len(bad) else 0
 
 
-def optimize_grasp(model: HandModel, target: GraspTarget, q0: torch.Tensor, wrist0: torch.Tensor, cfg: OptimConfig = OptimConfig(),
-                   seed: int = 0) -> OptimResult:
+def optimize_grasp(model: HandModel, target: GraspTarget, q0: torch.Tensor, wrist0: torch.Tensor,
+                   cfg: OptimConfig = OptimConfig(), seed: int = 0) -> OptimResult:
     """Optimise ``cfg.seeds`` perturbed copies of the (1, Ja) / (1, 4, 4) initial grasp together
     (or, given (seeds, Ja) / (seeds, 4, 4), those starts as they are).
 

@@ -126,8 +126,8 @@ class GraspTarget:
         return self._index[key]
 
 
-def make_target(maps: ContactMaps, obj: ObjectMesh, finger_map: dict[str, str], scale: float = 1.0, sdf_resolution: int = 64,
-                seed: int = 0) -> GraspTarget:
+def make_target(maps: ContactMaps, obj: ObjectMesh, finger_map: dict[str, str], scale: float = 1.0,
+                sdf_resolution: int = 64, seed: int = 0) -> GraspTarget:
     """A GraspTarget from ContactMaps on ``obj`` for a hand whose fingers play ``finger_map``.
 
     Args:

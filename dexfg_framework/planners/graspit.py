@@ -111,7 +111,8 @@ class GraspItPlanner(Planner):
         pen_hand = torch.relu(-obj_sdf(pts)).sum(1)
         return contact + self.anneal.collision_weight * (pen_obj + pen_hand) * CM
 
-    def autograsp(self, model: HandModel, obj_sdf, q: torch.Tensor, W: torch.Tensor, q_closed: torch.Tensor) -> torch.Tensor:
+    def autograsp(self, model: HandModel, obj_sdf, q: torch.Tensor, W: torch.Tensor,
+                  q_closed: torch.Tensor) -> torch.Tensor:
         """Close every finger of (B, Ja) ``q`` towards ``q_closed`` until it touches the object (kinematic)."""
         groups = finger_groups(model)
         seg_finger = np.array([canonical.SEGMENTS[s].split("_")[0] if s >= 0 else "" for s in model.surface.segment])
