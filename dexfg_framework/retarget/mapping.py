@@ -93,23 +93,29 @@ def _rename_finger(joint: str, finger_map: dict[str, str]) -> str | None:
     return f"{finger_map[finger]}_{rest}"
 
 
-def map_grasp(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_map: dict[str, str] | None = None,
-              cfg: MappingConfig = MappingConfig(), object_scale: float | None = None,
-              start: torch.Tensor | None = None) -> MappingResult:
-    """Map the human hand's (1, Jh) joints onto ``robot`` (HandModel); returns its (1, Ja) joints.
+@dataclass
+class _TaskVectors:
+    """The task term's data: robot keypoint indices (P,) and their goal vectors (P, 3), palm frame."""
 
-    ``object_scale`` (default the robot's ``object_scale``) scales the human task vectors, as the
-    robot grasps the object scaled by that factor. ``start``: (1, Ja) robot joints SLSQP starts
-    from (clamped to the limits); default the direct joint mapping.
-    """
-    import nlopt  # lazy: NLopt, only when solving
+    robot_index: torch.Tensor
+    goal: torch.Tensor
 
-    t0 = time.perf_counter()
-    dtype = torch.float64
-    finger_map = finger_map if finger_map is not None else finger_assignment(robot)
-    s = robot.spec.object_scale if object_scale is None else object_scale
+
+@dataclass
+class _JointGoals:
+    """The joint term's data: robot joint indices (G,), their canonical scale/offset and goal angles."""
+
+    index: torch.Tensor
+    scale: torch.Tensor
+    offset: torch.Tensor
+    goal: torch.Tensor
+
+
+def _task_vectors(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_map: dict[str, str],
+                  object_scale: float) -> _TaskVectors:
+    """F_i of the paper: from each human fingertip/DIP the robot finger reproduces to the palm origin."""
     with torch.no_grad():
-        kp_h = human.keypoints(human.forward_kinematics(q_human.to(dtype)))[0] * s  # (Kh, 3) palm frame
+        kp_h = human.keypoints(human.forward_kinematics(q_human))[0] * object_scale  # (Kh, 3) palm frame
     h_names = human.keypoint_names
     pairs = []
     for k, name in enumerate(robot.keypoint_names):
@@ -120,41 +126,77 @@ def map_grasp(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_
     if not pairs:
         raise DexfgError(f"hand {robot.name!r}: no fingertip/DIP keypoint to retarget (keypoints "
                          f"{robot.keypoint_names}, finger map {finger_map})")
-    r_idx = torch.tensor([p[0] for p in pairs])
-    target = -kp_h[[p[1] for p in pairs]]  # F_i: from the keypoint to the palm origin
+    return _TaskVectors(torch.tensor([p[0] for p in pairs]), -kp_h[[p[1] for p in pairs]])
 
-    human_canon = human.to_canonical(q_human.to(dtype))
-    rows, cols_scale, offsets, goals = [], [], [], []
-    names = robot.joint_names
+
+def _joint_goals(human_canon: dict[str, float], robot: HandModel, finger_map: dict[str, str]) -> _JointGoals:
+    """The human's canonical angles each robot joint in the joint map should copy."""
+    rows, scales, offsets, goals = [], [], [], []
     for joint, entry in robot.spec.joint_map.items():
         src = _rename_finger(entry.canonical, finger_map) if entry.canonical.split("_")[0] in canonical.FINGERS else None
         if src is None or src not in human_canon:
             continue
-        rows.append(names.index(joint))
-        cols_scale.append(entry.scale)
+        rows.append(robot.joint_names.index(joint))
+        scales.append(entry.scale)
         offsets.append(entry.offset)
         goals.append(human_canon[src])
-    j_idx = torch.tensor(rows, dtype=torch.long)
-    j_scale = torch.tensor(cols_scale, dtype=dtype)
-    j_off = torch.tensor(offsets, dtype=dtype)
-    j_goal = torch.tensor(goals, dtype=dtype)
+    f64 = torch.float64
+    return _JointGoals(torch.tensor(rows, dtype=torch.long), torch.tensor(scales, dtype=f64),
+                       torch.tensor(offsets, dtype=f64), torch.tensor(goals, dtype=f64))
+
+
+def _solve_slsqp(objective, x0: np.ndarray, lo: np.ndarray, hi: np.ndarray, cfg: MappingConfig) -> str:
+    """Run NLopt's LD_SLSQP from ``x0`` within [lo, hi]; returns its status in words."""
+    import nlopt  # lazy: NLopt, only when solving
+
+    opt = nlopt.opt(nlopt.LD_SLSQP, len(x0))
+    opt.set_lower_bounds(lo)
+    opt.set_upper_bounds(hi)
+    opt.set_min_objective(objective)
+    opt.set_maxeval(cfg.max_evaluations)
+    opt.set_xtol_rel(cfg.xtol_rel)
+    opt.set_ftol_abs(cfg.ftol_abs)
+    try:
+        opt.optimize(x0)
+    except (nlopt.RoundoffLimited, RuntimeError, ValueError) as e:  # SLSQP gave up: the caller keeps its best point
+        return f"stopped early ({type(e).__name__})"
+    return {nlopt.SUCCESS: "success", nlopt.FTOL_REACHED: "ftol reached", nlopt.XTOL_REACHED: "xtol reached",
+            nlopt.MAXEVAL_REACHED: "evaluation limit"}.get(opt.last_optimize_result(), "ok")
+
+
+def map_grasp(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_map: dict[str, str] | None = None,
+              cfg: MappingConfig = MappingConfig(), object_scale: float | None = None,
+              start: torch.Tensor | None = None) -> MappingResult:
+    """Map the human hand's (1, Jh) joints onto ``robot`` (HandModel); returns its (1, Ja) joints.
+
+    ``object_scale`` (default the robot's ``object_scale``) scales the human task vectors, as the
+    robot grasps the object scaled by that factor. ``start``: (1, Ja) robot joints SLSQP starts
+    from (clamped to the limits); default the direct joint mapping.
+    """
+    t0 = time.perf_counter()
+    dtype = torch.float64
+    finger_map = finger_map if finger_map is not None else finger_assignment(robot)
+    s = robot.spec.object_scale if object_scale is None else object_scale
+    task_vectors = _task_vectors(human, q_human.to(dtype), robot, finger_map, s)
+    human_canon = human.to_canonical(q_human.to(dtype))
+    goals = _joint_goals(human_canon, robot, finger_map)
     lo = np.asarray(robot.lower, dtype=np.float64)
     hi = np.asarray(robot.upper, dtype=np.float64)
 
     def terms(q: torch.Tensor):
         T = robot.forward_kinematics(q[None])
-        F = -robot.keypoints(T)[0, r_idx]
-        task = torch.sqrt(((F - target) * cfg.task_unit).pow(2).sum(-1) + cfg.smooth ** 2).sum()
-        if len(rows):
+        F = -robot.keypoints(T)[0, task_vectors.robot_index]
+        task = torch.sqrt(((F - task_vectors.goal) * cfg.task_unit).pow(2).sum(-1) + cfg.smooth ** 2).sum()
+        if len(goals.index):
             full = robot.full_joint_angles(q[None])[0]
-            canon = (full[j_idx] - j_off) / j_scale
-            joint = torch.sqrt((canon - j_goal).pow(2) + cfg.smooth ** 2).sum()
+            canon = (full[goals.index] - goals.offset) / goals.scale
+            joint = torch.sqrt((canon - goals.goal).pow(2) + cfg.smooth ** 2).sum()
         else:
             joint = task.new_zeros(())
         return task, joint
 
     history: list[float] = []
-    best = {"f": np.inf, "x": None}
+    best: dict = {"f": np.inf, "x": None}
 
     def objective(x, grad):
         q = torch.tensor(x, dtype=dtype, requires_grad=True)
@@ -177,21 +219,8 @@ def map_grasp(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_
         if x0.shape != lo.shape:
             raise DexfgError(f"hand {robot.name!r}: start must have shape (1, {len(lo)}), got {tuple(start.shape)}")
     x0 = np.clip(x0, lo, hi)
-    opt = nlopt.opt(nlopt.LD_SLSQP, len(x0))
-    opt.set_lower_bounds(lo)
-    opt.set_upper_bounds(hi)
-    opt.set_min_objective(objective)
-    opt.set_maxeval(cfg.max_evaluations)
-    opt.set_xtol_rel(cfg.xtol_rel)
-    opt.set_ftol_abs(cfg.ftol_abs)
     start_cost = objective(x0, np.zeros(0))
-    status = "ok"
-    try:
-        opt.optimize(x0)
-        status = {nlopt.SUCCESS: "success", nlopt.FTOL_REACHED: "ftol reached", nlopt.XTOL_REACHED: "xtol reached",
-                  nlopt.MAXEVAL_REACHED: "evaluation limit"}.get(opt.last_optimize_result(), "ok")
-    except (nlopt.RoundoffLimited, RuntimeError, ValueError) as e:  # SLSQP gave up: keep its best point
-        status = f"stopped early ({type(e).__name__})"
+    status = _solve_slsqp(objective, x0, lo, hi, cfg)
     x = best["x"] if best["x"] is not None else x0
     with torch.no_grad():
         task, joint = terms(torch.tensor(x, dtype=dtype))
