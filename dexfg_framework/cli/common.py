@@ -3,6 +3,10 @@ from __future__ import annotations
 
 import argparse
 import sys
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from dexfg_framework.synth.dataset import GraspDataset, LineProblem
 
 
 def int_at_least(least: int):
@@ -39,3 +43,19 @@ def report_check(path: str, problems: list[str]) -> int:
         print(p, file=sys.stderr)
     print(f"{path}: {len(problems)} problem(s)", file=sys.stderr)
     return 1
+
+
+def print_problem(problem: LineProblem) -> None:
+    """A damaged dataset line, reported on stderr as the reading goes."""
+    print(f"dexfg: warning: {problem}", file=sys.stderr)
+
+
+def damaged_exit(datasets: list[GraspDataset]) -> int:
+    """0, or 2 with a closing line when reading skipped damaged lines (every valid record was used)."""
+    n = sum(len(d.problems) for d in datasets)
+    if not n:
+        return 0
+    folders = " ".join(str(d.folder) for d in datasets if d.problems)
+    print(f"dexfg: {n} damaged line(s) skipped (nothing was changed); `dexfg dataset repair {folders}` "
+          "moves them to quarantine files", file=sys.stderr)
+    return 2

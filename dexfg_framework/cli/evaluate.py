@@ -30,7 +30,7 @@ def cmd_eval(args) -> int:
     from dexfg_framework.errors import DexfgError
     from dexfg_framework.evaluate.metrics import EvalConfig
     from dexfg_framework.evaluate.report import evaluate_datasets, markdown_tables, summarise, write_report
-    from dexfg_framework.cli.synth import damaged_exit, print_problem
+    from dexfg_framework.cli.common import damaged_exit, print_problem
     from dexfg_framework.synth.dataset import GraspDataset
 
     cfg = EvalConfig()

@@ -3,10 +3,7 @@ from __future__ import annotations
 
 import json
 import sys
-from typing import TYPE_CHECKING, Any
-
-if TYPE_CHECKING:
-    from dexfg_framework.synth.dataset import LineProblem
+from typing import Any
 
 
 def add_parser(sub) -> None:
@@ -95,23 +92,8 @@ def cmd_synth(args) -> int:
     return 0
 
 
-def print_problem(problem: LineProblem) -> None:
-    """A damaged dataset line, reported on stderr as the reading goes."""
-    print(f"dexfg: warning: {problem}", file=sys.stderr)
-
-
-def damaged_exit(datasets) -> int:
-    """0, or 2 with a closing line when reading skipped damaged lines (every valid record was used)."""
-    n = sum(len(d.problems) for d in datasets)
-    if not n:
-        return 0
-    folders = " ".join(str(d.folder) for d in datasets if d.problems)
-    print(f"dexfg: {n} damaged line(s) skipped (nothing was changed); `dexfg dataset repair {folders}` "
-          "moves them to quarantine files", file=sys.stderr)
-    return 2
-
-
 def cmd_show(args) -> int:
+    from dexfg_framework.cli.common import damaged_exit, print_problem
     from dexfg_framework.synth.dataset import GraspDataset
 
     ds = GraspDataset.open(args.folder, on_problem=print_problem)
@@ -127,6 +109,7 @@ def cmd_show(args) -> int:
 
 
 def cmd_repair(args) -> int:
+    from dexfg_framework.cli.common import print_problem
     from dexfg_framework.synth.dataset import GraspDataset, WriterLock, read_manifest
 
     manifest = read_manifest(args.folder)  # a folder that is not a dataset is refused, untouched

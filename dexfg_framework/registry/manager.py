@@ -61,15 +61,21 @@ class Registry:
             out += [(impl.plugin_name, r) for r in result]
         return out
 
-    def _load_folders(self, kind: str, hook_name: str, env_var: str, find, load) -> dict:
-        """Load every folder a hook (or ``env_var``) provides; bad ones become problems, duplicates errors."""
+    def _folder_entries(self, kind: str, hook_name: str, env_var: str, find) -> list[tuple[str, object]]:
+        """(plugin, folder) of every folder a hook or ``env_var`` provides (an empty path is a problem)."""
         entries = self._collect(hook_name)
         for path in os.environ.get(env_var, "").split(os.pathsep):
             if path:
                 found = find(Path(path))
-                if not found:
-                    self.problems.append(f"{env_var}: {path} holds no {kind} folder")
+                problem = f"{env_var}: {path} holds no {kind} folder"
+                if not found and problem not in self.problems:
+                    self.problems.append(problem)
                 entries += [(env_var, f) for f in found]
+        return entries
+
+    def _load_folders(self, kind: str, hook_name: str, env_var: str, find, load) -> dict:
+        """Load every folder a hook (or ``env_var``) provides; bad ones become problems, duplicates errors."""
+        entries = self._folder_entries(kind, hook_name, env_var, find)
         loaded: dict = {}
         for plugin, folder in entries:
             try:
@@ -109,10 +115,7 @@ class Registry:
         if "hand_folders" not in self._cache:
             import yaml  # lazy: only when names are read from hand.yaml
 
-            entries = self._collect("dexfg_register_hands")
-            for path in os.environ.get("DEXFG_HAND_PATH", "").split(os.pathsep):
-                if path:
-                    entries += [("DEXFG_HAND_PATH", f) for f in hand_folders(Path(path))]
+            entries = self._folder_entries("hand", "dexfg_register_hands", "DEXFG_HAND_PATH", hand_folders)
             found: dict[str, tuple[str, Path]] = {}
             for plugin, folder in entries:
                 folder = Path(str(folder))
