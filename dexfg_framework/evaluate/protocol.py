@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -110,89 +111,114 @@ def simulate_success(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: 
     Returns ``success`` (bool), ``failed_phase`` (None, "squeeze", "lift", "shake_tx", ...),
     ``max_drift_cm``, ``max_tilt_deg`` and ``lifted_cm``.
     """
-    import mujoco  # lazy: MuJoCo, only when simulating
-
     table_z = float(obj.mesh.bounds[0, 2]) - 1e-4
     m, idx = build(model, obj, cfg, table_z)
     d, qc, W = _reset(m, idx, model, q, wrist, q_command)
-    dt = cfg.timestep
-    out: dict[str, Any] = {"success": False, "failed_phase": None, "max_drift_cm": 0.0, "max_tilt_deg": 0.0,
-                           "lifted_cm": 0.0}
+    run = _ProtocolRun(m, d, idx, model, cfg)
     z0 = _object_pose(d, idx)[0][2]
+    run.settle_and_squeeze(qc)
+    if not run.held():
+        run.out["failed_phase"] = "squeeze"
+        return run.out
+    for phase, seconds, pose_at in _carry_phases(W, cfg):
+        if not run.move(phase, seconds, pose_at):
+            return run.out
+    run.out["lifted_cm"] = 100 * float(_object_pose(d, idx)[0][2] - z0)
+    if run.out["lifted_cm"] < 100 * cfg.min_lift:
+        run.out["failed_phase"] = "lift"
+        return run.out
+    run.out["success"] = True
+    return run.out
 
-    def steps(seconds):
-        return max(int(round(seconds / dt)), 1)
 
-    for _ in range(steps(cfg.settle_s)):
-        mujoco.mj_step(m, d)
-    q_sq = squeeze_targets(model, qc, cfg)
-    n = steps(cfg.squeeze_s)
-    for k in range(n):
-        d.ctrl[:] = qc + (q_sq - qc) * min(1.0, 2.0 * (k + 1) / n)  # ramp in the first half, then hold
-        mujoco.mj_step(m, d)
-    # reference: the object in the palm frame after the squeeze
-    P = palm_pose(m, d, idx, model)
-    p_obj, R_obj = _object_pose(d, idx)
-    ref_p = P[:3, :3].T @ (p_obj - P[:3, 3])
-    ref_R = P[:3, :3].T @ R_obj
+class _ProtocolRun:
+    """One SR run in progress: the scene, the object's pose in the palm frame after the squeeze (the
+    reference that ``held`` compares with) and the report being filled."""
 
-    def held() -> bool:
-        P = palm_pose(m, d, idx, model)
-        p, R = _object_pose(d, idx)
-        drift = float(np.linalg.norm(P[:3, :3].T @ (p - P[:3, 3]) - ref_p))
-        Rr = ref_R.T @ (P[:3, :3].T @ R)
-        tilt = math.degrees(float(rotation_angle(torch.eye(3, dtype=torch.float64), torch.as_tensor(Rr), eps=0.0)))
-        out["max_drift_cm"] = max(out["max_drift_cm"], 100 * drift)
-        out["max_tilt_deg"] = max(out["max_tilt_deg"], tilt)
-        return drift <= cfg.max_drift and tilt <= cfg.max_tilt_deg
+    def __init__(self, m, d, idx, model: HandModel, cfg: SimProtocol):
+        self.m, self.d, self.idx, self.model, self.cfg = m, d, idx, model, cfg
+        self.out: dict[str, Any] = {"success": False, "failed_phase": None, "max_drift_cm": 0.0,
+                                    "max_tilt_deg": 0.0, "lifted_cm": 0.0}
+        self.ref_p, self.ref_R = np.zeros(3), np.eye(3)
 
-    def move(phase, seconds, pose_at):
-        n = steps(seconds)
-        for k in range(n):
-            set_palm(m, d, idx, model, pose_at((k + 1) / n))
+    def steps(self, seconds: float) -> int:
+        return max(int(round(seconds / self.cfg.timestep)), 1)
+
+    def settle_and_squeeze(self, qc: np.ndarray) -> None:
+        """Let the reset grasp settle with servos at ``qc``, ramp them to the squeeze targets, then record
+        the object's pose in the palm frame as the reference."""
+        import mujoco  # lazy: MuJoCo, only when simulating
+
+        m, d = self.m, self.d
+        for _ in range(self.steps(self.cfg.settle_s)):
             mujoco.mj_step(m, d)
-            if k % 10 == 9 and not held():
-                out["failed_phase"] = phase
+        q_sq = squeeze_targets(self.model, qc, self.cfg)
+        n = self.steps(self.cfg.squeeze_s)
+        for k in range(n):
+            d.ctrl[:] = qc + (q_sq - qc) * min(1.0, 2.0 * (k + 1) / n)  # ramp in the first half, then hold
+            mujoco.mj_step(m, d)
+        P = palm_pose(m, d, self.idx, self.model)
+        p_obj, R_obj = _object_pose(d, self.idx)
+        self.ref_p = P[:3, :3].T @ (p_obj - P[:3, 3])
+        self.ref_R = P[:3, :3].T @ R_obj
+
+    def held(self) -> bool:
+        """Whether the object is still within ``max_drift`` / ``max_tilt`` of its reference pose in the
+        palm frame; updates the report's maxima."""
+        P = palm_pose(self.m, self.d, self.idx, self.model)
+        p, R = _object_pose(self.d, self.idx)
+        drift = float(np.linalg.norm(P[:3, :3].T @ (p - P[:3, 3]) - self.ref_p))
+        Rr = self.ref_R.T @ (P[:3, :3].T @ R)
+        tilt = math.degrees(float(rotation_angle(torch.eye(3, dtype=torch.float64), torch.as_tensor(Rr), eps=0.0)))
+        self.out["max_drift_cm"] = max(self.out["max_drift_cm"], 100 * drift)
+        self.out["max_tilt_deg"] = max(self.out["max_tilt_deg"], tilt)
+        return drift <= self.cfg.max_drift and tilt <= self.cfg.max_tilt_deg
+
+    def move(self, phase: str, seconds: float, pose_at: Callable[[float], np.ndarray]) -> bool:
+        """Drive the palm along ``pose_at(a)``, a in (0, 1], checking the hold every 10 steps; False (and
+        ``failed_phase`` set) as soon as the object is lost."""
+        import mujoco  # lazy: MuJoCo, only when simulating
+
+        n = self.steps(seconds)
+        for k in range(n):
+            set_palm(self.m, self.d, self.idx, self.model, pose_at((k + 1) / n))
+            mujoco.mj_step(self.m, self.d)
+            if k % 10 == 9 and not self.held():
+                self.out["failed_phase"] = phase
                 return False
         return True
 
+
+def _carry_phases(W: np.ndarray, cfg: SimProtocol) -> list[tuple[str, float, Callable[[float], np.ndarray]]]:
+    """The protocol after the squeeze, as (phase, seconds, palm pose (4, 4) at progress a): lift, hold,
+    shake along x, y, z, then about x, y, z (about the lifted palm's origin)."""
     W_lift = W.copy()
     W_lift[2, 3] += cfg.lift_height
 
-    def lift(a):
+    def lift(a: float) -> np.ndarray:
         Wk = W.copy()
         Wk[2, 3] += cfg.lift_height * (0.5 - 0.5 * math.cos(math.pi * a))
         return Wk
 
-    if not held():
-        out["failed_phase"] = "squeeze"
-        return out
-    if not move("lift", cfg.lift_s, lift) or not move("hold", cfg.hold_s, lambda a: W_lift):
-        return out
-    period = cfg.shake_cycles / cfg.shake_hz
-    for axis, name in enumerate("xyz"):
-        def shake_t(a, axis=axis):
+    def shake_t(axis: int) -> Callable[[float], np.ndarray]:
+        def pose_at(a: float) -> np.ndarray:
             Wk = W_lift.copy()
             Wk[axis, 3] += cfg.shake_amplitude * math.sin(2 * math.pi * cfg.shake_cycles * a)
             return Wk
-        if not move(f"shake_t{name}", period, shake_t):
-            return out
-    centre = W_lift[:3, 3].copy()
-    for axis, name in enumerate("xyz"):
-        def shake_r(a, axis=axis):
+        return pose_at
+
+    def shake_r(axis: int) -> Callable[[float], np.ndarray]:
+        def pose_at(a: float) -> np.ndarray:
             R = _rot(axis, math.radians(cfg.shake_angle_deg) * math.sin(2 * math.pi * cfg.shake_cycles * a))
             Wk = W_lift.copy()
             Wk[:3, :3] = R @ W_lift[:3, :3]
-            Wk[:3, 3] = centre  # about the palm origin
-            return Wk
-        if not move(f"shake_r{name}", period, shake_r):
-            return out
-    out["lifted_cm"] = 100 * float(_object_pose(d, idx)[0][2] - z0)
-    if out["lifted_cm"] < 100 * cfg.min_lift:
-        out["failed_phase"] = "lift"
-        return out
-    out["success"] = True
-    return out
+            return Wk  # the translation stays the lifted palm's origin
+        return pose_at
+
+    period = cfg.shake_cycles / cfg.shake_hz
+    return ([("lift", cfg.lift_s, lift), ("hold", cfg.hold_s, lambda a: W_lift)]
+            + [(f"shake_t{name}", period, shake_t(axis)) for axis, name in enumerate("xyz")]
+            + [(f"shake_r{name}", period, shake_r(axis)) for axis, name in enumerate("xyz")])
 
 
 def object_displacement(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torch.Tensor,

@@ -131,12 +131,14 @@ def resolve_description(path: Path, xacro_args: dict[str, str] | None = None) ->
 def _floats(text: str | None, n: int, what: str, where: str) -> tuple[float, ...]:
     if text is None:
         raise SpecError(f"{where}: {what} is missing")
+    count = "a number" if n == 1 else f"{n} numbers"
     try:
         vals = tuple(float(x) for x in text.split())
     except ValueError:
-        raise SpecError(f"{where}: {what} must be {n} numbers (got {text!r})") from None
+        raise SpecError(f"{where}: {what} must be {count} (got {text!r})") from None
     if len(vals) != n or not all(math.isfinite(v) for v in vals):
-        raise SpecError(f"{where}: {what} must be {n} finite numbers (got {text!r})")
+        finite = "a finite number" if n == 1 else f"{n} finite numbers"
+        raise SpecError(f"{where}: {what} must be {finite} (got {text!r})")
     return vals
 
 
@@ -176,109 +178,118 @@ def parse_urdf(xml: str, source: Path, base_dir: Path | None = None) -> UrdfMode
         raise SpecError(f"{source}: not valid XML: {e}") from None
     if root_el.tag != "robot":
         raise SpecError(f"{source}: root element must be <robot>, got <{root_el.tag}>")
-    links: list[str] = []
-    link_lines: dict[str, int] = {}
+    link_lines: dict[str, int] = {}  # name -> line, in file order
     collisions: dict[str, list[Geometry]] = {}
     for link_el in root_el.findall("link"):
         name = link_el.get("name")
-        where = f"{source}: line {link_el.sourceline} <link>"
         if not name:
-            raise SpecError(f"{where}: missing name")
+            raise SpecError(f"{source}: line {link_el.sourceline} <link>: missing name")
         if name in link_lines:
-            raise SpecError(f"{where}: link {name!r} defined twice (first at line {link_lines[name]})")
-        links.append(name)
+            raise SpecError(f"{source}: line {link_el.sourceline} <link>: link {name!r} defined twice "
+                            f"(first at line {link_lines[name]})")
         link_lines[name] = link_el.sourceline
-        geoms: list[Geometry] = []
-        for col in link_el.findall("collision"):
-            cw = f"{source}: line {col.sourceline} link {name!r} <collision>"
-            g = col.find("geometry")
-            if g is None or len(g) == 0:
-                raise SpecError(f"{cw}: has no <geometry>")
-            shape = g[0]
-            T = _origin(col, cw)
-            if shape.tag == "box":
-                params = _floats(shape.get("size"), 3, "box size", cw)
-            elif shape.tag == "sphere":
-                params = _floats(shape.get("radius"), 1, "sphere radius", cw)
-            elif shape.tag == "cylinder":
-                params = (*_floats(shape.get("radius"), 1, "cylinder radius", cw),
-                          *_floats(shape.get("length"), 1, "cylinder length", cw))
-            elif shape.tag == "mesh":
-                fn = shape.get("filename")
-                if not fn:
-                    raise SpecError(f"{cw}: mesh has no filename")
-                params = _floats(shape.get("scale", "1 1 1"), 3, "mesh scale", cw)
-                mesh_path = resolve_mesh_path(fn, base_dir)
-                if not mesh_path.is_file():
-                    raise SpecError(f"{cw}: mesh file {fn!r} not found (looked for {mesh_path})")
-                geoms.append(Geometry("mesh", params, T, mesh_path, col.sourceline))
-                continue
-            else:
-                raise SpecError(f"{cw}: unsupported geometry <{shape.tag}> (use box, sphere, cylinder or mesh)")
-            if any(p <= 0 for p in params):
-                raise SpecError(f"{cw}: {shape.tag} dimensions must be positive (got {params})")
-            geoms.append(Geometry(shape.tag, params, T, None, col.sourceline))
-        collisions[name] = geoms
-
+        collisions[name] = [_parse_collision(col, f"{source}: line {col.sourceline} link {name!r} <collision>",
+                                             base_dir) for col in link_el.findall("collision")]
     joints: dict[str, JointInfo] = {}
     children: set[str] = set()
     for j_el in root_el.findall("joint"):
-        name = j_el.get("name")
-        jtype = j_el.get("type")
-        where = f"{source}: line {j_el.sourceline} joint {name!r}"
-        if not name:
-            raise SpecError(f"{source}: line {j_el.sourceline} <joint>: missing name")
-        if name in joints:
-            raise SpecError(f"{where}: joint defined twice")
-        if jtype not in ("revolute", "continuous", "prismatic", "fixed"):
-            raise SpecError(f"{where}: type must be revolute, continuous, prismatic or fixed (got {jtype!r})")
-        parent_el, child_el = j_el.find("parent"), j_el.find("child")
-        parent = parent_el.get("link") if parent_el is not None else None
-        child = child_el.get("link") if child_el is not None else None
-        for role, link in (("parent", parent), ("child", child)):
-            if link is None or link not in link_lines:
-                raise SpecError(f"{where}: {role} link {link!r} is not a <link> of this file")
-        assert parent is not None and child is not None and jtype is not None  # checked just above
-        if child in children:
-            raise SpecError(f"{where}: link {child!r} has two parent joints")
-        children.add(child)
-        axis: tuple[float, ...] = (1.0, 0.0, 0.0)
-        if jtype != "fixed":
-            ax = j_el.find("axis")
-            axis = _floats(ax.get("xyz"), 3, "axis xyz", where) if ax is not None else (1.0, 0.0, 0.0)
-            n = math.sqrt(sum(a * a for a in axis))
-            if n < 1e-9:
-                raise SpecError(f"{where}: axis must not be zero (got {axis})")
-            axis = tuple(a / n for a in axis)
-        lower, upper, effort = -math.pi, math.pi, 0.0
-        lim = j_el.find("limit")
-        if jtype in ("revolute", "prismatic"):
-            if lim is None:
-                raise SpecError(f"{where}: {jtype} joint needs a <limit lower=.. upper=..>")
-            lower = _floats(lim.get("lower", "0"), 1, "limit lower", where)[0]
-            upper = _floats(lim.get("upper", "0"), 1, "limit upper", where)[0]
-            if lower > upper:
-                raise SpecError(f"{where}: limit lower {lower} is above upper {upper}")
-        if lim is not None and lim.get("effort") is not None:
-            effort = _floats(lim.get("effort"), 1, "limit effort", where)[0]
-        mimic = None
-        m_el = j_el.find("mimic")
-        if m_el is not None and jtype != "fixed":
-            leader = m_el.get("joint")
-            mult = _floats(m_el.get("multiplier", "1"), 1, "mimic multiplier", where)[0]
-            off = _floats(m_el.get("offset", "0"), 1, "mimic offset", where)[0]
-            mimic = (leader, mult, off)
-        joints[name] = JointInfo(name, jtype, parent, child, (axis[0], axis[1], axis[2]), _origin(j_el, where),
-                                 lower, upper, effort, mimic, j_el.sourceline)
+        joint = _parse_joint(j_el, source, link_lines, joints, children)
+        children.add(joint.child)
+        joints[joint.name] = joint
     for j in joints.values():
         if j.mimic is not None and (j.mimic[0] not in joints or joints[j.mimic[0]].type == "fixed"):
             raise SpecError(f"{source}: line {j.line} joint {j.name!r}: mimic joint {j.mimic[0]!r} "
                             "is not a movable joint of this file")
+    links = list(link_lines)
     roots = [link for link in links if link not in children]
     if len(roots) != 1:
         raise SpecError(f"{source}: expected one root link (a link that is no joint's child), found {roots}")
     _check_tree(links, joints, roots[0], source)
     return UrdfModel(source, xml, root_el.get("name", ""), links, joints, roots[0], collisions, link_lines)
+
+
+def _parse_collision(col, where: str, base_dir: Path) -> Geometry:
+    """One ``<collision>`` element -> a :class:`Geometry` (mesh files resolved and checked)."""
+    g = col.find("geometry")
+    if g is None or len(g) == 0:
+        raise SpecError(f"{where}: has no <geometry>")
+    shape = g[0]
+    T = _origin(col, where)
+    if shape.tag == "mesh":
+        fn = shape.get("filename")
+        if not fn:
+            raise SpecError(f"{where}: mesh has no filename")
+        scale = _floats(shape.get("scale", "1 1 1"), 3, "mesh scale", where)
+        mesh_path = resolve_mesh_path(fn, base_dir)
+        if not mesh_path.is_file():
+            raise SpecError(f"{where}: mesh file {fn!r} not found (looked for {mesh_path})")
+        return Geometry("mesh", scale, T, mesh_path, col.sourceline)
+    if shape.tag == "box":
+        params = _floats(shape.get("size"), 3, "box size", where)
+    elif shape.tag == "sphere":
+        params = _floats(shape.get("radius"), 1, "sphere radius", where)
+    elif shape.tag == "cylinder":
+        params = (*_floats(shape.get("radius"), 1, "cylinder radius", where),
+                  *_floats(shape.get("length"), 1, "cylinder length", where))
+    else:
+        raise SpecError(f"{where}: unsupported geometry <{shape.tag}> (use box, sphere, cylinder or mesh)")
+    if any(p <= 0 for p in params):
+        raise SpecError(f"{where}: {shape.tag} dimensions must be positive (got {params})")
+    return Geometry(shape.tag, params, T, None, col.sourceline)
+
+
+def _parse_joint(j_el, source: Path, link_lines: dict[str, int], earlier: dict[str, JointInfo],
+                 children: set[str]) -> JointInfo:
+    """One ``<joint>`` element -> a :class:`JointInfo`; ``earlier`` and ``children``: the joints read so far
+    and their child links (a name or a child seen twice is an error)."""
+    name = j_el.get("name")
+    jtype = j_el.get("type")
+    where = f"{source}: line {j_el.sourceline} joint {name!r}"
+    if not name:
+        raise SpecError(f"{source}: line {j_el.sourceline} <joint>: missing name")
+    if name in earlier:
+        raise SpecError(f"{where}: joint defined twice")
+    if jtype not in ("revolute", "continuous", "prismatic", "fixed"):
+        raise SpecError(f"{where}: type must be revolute, continuous, prismatic or fixed (got {jtype!r})")
+    parent_el, child_el = j_el.find("parent"), j_el.find("child")
+    parent = parent_el.get("link") if parent_el is not None else None
+    child = child_el.get("link") if child_el is not None else None
+    for role, link in (("parent", parent), ("child", child)):
+        if link is None or link not in link_lines:
+            raise SpecError(f"{where}: {role} link {link!r} is not a <link> of this file")
+    assert parent is not None and child is not None  # checked just above
+    if child in children:
+        raise SpecError(f"{where}: link {child!r} has two parent joints")
+    axis = _joint_axis(j_el, where) if jtype != "fixed" else (1.0, 0.0, 0.0)
+    lower, upper, effort = -math.pi, math.pi, 0.0
+    lim = j_el.find("limit")
+    if jtype in ("revolute", "prismatic"):
+        if lim is None:
+            raise SpecError(f"{where}: {jtype} joint needs a <limit lower=.. upper=..>")
+        lower = _floats(lim.get("lower", "0"), 1, "limit lower", where)[0]
+        upper = _floats(lim.get("upper", "0"), 1, "limit upper", where)[0]
+        if lower > upper:
+            raise SpecError(f"{where}: limit lower {lower} is above upper {upper}")
+    if lim is not None and lim.get("effort") is not None:
+        effort = _floats(lim.get("effort"), 1, "limit effort", where)[0]
+    mimic = None
+    m_el = j_el.find("mimic")
+    if m_el is not None and jtype != "fixed":
+        mult = _floats(m_el.get("multiplier", "1"), 1, "mimic multiplier", where)[0]
+        off = _floats(m_el.get("offset", "0"), 1, "mimic offset", where)[0]
+        mimic = (m_el.get("joint"), mult, off)
+    return JointInfo(name, jtype, parent, child, axis, _origin(j_el, where), lower, upper, effort, mimic,
+                     j_el.sourceline)
+
+
+def _joint_axis(j_el, where: str) -> tuple[float, float, float]:
+    """The unit ``<axis xyz>`` of a movable joint (URDF default: x)."""
+    ax = j_el.find("axis")
+    x, y, z = _floats(ax.get("xyz"), 3, "axis xyz", where) if ax is not None else (1.0, 0.0, 0.0)
+    n = math.sqrt(x * x + y * y + z * z)
+    if n < 1e-9:
+        raise SpecError(f"{where}: axis must not be zero (got {(x, y, z)})")
+    return x / n, y / n, z / n
 
 
 def _check_tree(links: list[str], joints: dict[str, JointInfo], root: str, source: Path) -> None:

@@ -69,7 +69,7 @@ def hull(*parts: Manifold) -> Manifold:
     return Manifold.batch_hull(list(parts))
 
 
-def hull_points(points: Sequence[Sequence[float]]) -> Manifold:
+def hull_points(points: np.ndarray | Sequence[Sequence[float]]) -> Manifold:
     """Convex hull of a point cloud ((N, 3), metres), e.g. stacked cross-section outlines (lofts)."""
     return Manifold.hull_points(np.asarray(points, dtype=np.float64))
 

@@ -24,6 +24,7 @@ Muscle type cleaners and generic 500 ml HDPE/PET sprayer bottles) and the standa
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -92,125 +93,191 @@ class SprayBottleGenerator(ShapeGenerator):
     region_names = ("trigger", "head", "nozzle", "neck", "body")
 
     def build(self, p):
+        lay = _Layout.of(p)
+        # parts made and joined in this order: the mesh's vertex and face order (and so every seeded
+        # surface sample, and the shipped shape models) depends on it
+        body = _body(p, lay)
+        neck, closure = _neck_and_closure(p, lay)
+        head, nozzle = _shroud(p, lay), _nozzle(p, lay)
+        trigger = _trigger(p, lay)
+        solid = body + neck + closure + head + nozzle + trigger.solid
+        return GeneratedObject(to_trimesh(solid), _keypoints(p, lay, trigger), _regions(p, lay, trigger))
+
+
+@dataclass(frozen=True)
+class _Layout:
+    """Heights and positions the parts share (metres, canonical frame)."""
+
+    a0: float       # half width of the body at the base (x)
+    b0: float       # half depth of the body at the base (y)
+    Hb: float       # body height: base to the neck base
+    zs: float       # shoulder start
+    rn: float       # neck radius
+    x0: float       # neck axis x
+    rc: float       # closure radius
+    z_cb: float     # closure bottom
+    z_c: float      # closure top
+    z_top: float    # shroud top, at the back
+    z_ft: float     # top of the shroud's front block
+    z_u: float      # underside of the front block
+    z_n: float      # nozzle axis height
+    x_back: float   # shroud back, at the top
+    x_front: float  # shroud front face
+    taper: float    # width below the shoulder / width at the base
+
+    @classmethod
+    def of(cls, p) -> _Layout:
         a0, b0 = p["body_width"] / 2, p["body_depth"] / 2
-        Hb, n_exp, rb = p["body_height"], p["squareness"], p["base_round"]
-        zs = Hb * (1 - p["shoulder"])                      # shoulder start
-        rn = p["neck_radius"]
-        x0 = p["neck_offset"] * a0                          # neck axis
+        Hb, rn = p["body_height"], p["neck_radius"]
+        x0 = p["neck_offset"] * a0
         rc = max(p["cap_radius"], rn + 0.0012)
-
-        def half_widths(z):  # straight part: linear taper from the base to the shoulder start
-            f = 1 + (p["taper"] - 1) * z / zs
-            return a0 * f, b0 * f
-
-        # --- body: loft of cross-sections (base fillet, straight wall, shoulder), neck base on top
-        rings = []
-        for th in np.linspace(0, math.pi / 2, _BASE_STEPS):
-            z = rb * (1 - math.cos(th))
-            a, b = half_widths(z)
-            d = rb * (1 - math.sin(th))
-            rings.append(_superellipse(a - d, b - d, n_exp, 0.0, z))
-        z_mid = zs / 2
-        a, b = half_widths(z_mid)
-        rings.append(_superellipse(a, b, n_exp, 0.0, z_mid))
-        a_s, b_s = half_widths(zs)
-        for ph in np.linspace(0, math.pi / 2, _SHOULDER_STEPS):
-            k = math.cos(ph)
-            rings.append(_superellipse(rn + (a_s - rn) * k, rn + (b_s - rn) * k, 2 + (n_exp - 2) * k,
-                                       x0 * (1 - k), zs + (Hb - zs) * math.sin(ph)))
-        body = hull_points(np.concatenate(rings))
-
-        # --- neck and closure
-        z_cb = Hb + p["neck_length"]                        # closure bottom
-        z_c = z_cb + p["cap_height"]                        # closure top
-        neck = cylinder(rn, z_cb - Hb + 0.004, (x0, 0, (Hb - 0.004 + z_cb) / 2 + 0.0005))
-        cap = cylinder(rc, p["cap_height"], (x0, 0, (z_cb + z_c) / 2))
-
-        # --- shroud (head): side profile in (x, z), extruded along y, edges rounded
-        reach, hf, W = p["head_reach"], p["front_height"], p["head_width"]
+        z_cb = Hb + p["neck_length"]
+        z_c = z_cb + p["cap_height"]
         z_top = z_c + p["head_height"]
-        z_ft = z_top - p["head_drop"]                       # top of the front block
-        z_u = z_ft - hf                                     # underside of the front block
-        z_n = z_u + hf / 2                                  # nozzle axis height
-        x_back = x0 - rc - p["head_back"]
-        x_front = x0 + reach
-        zb = z_c - 0.001
-        prof = [(x0 - rc - 0.0015, zb), (x0 + rc + 0.001, zb), (x0 + rc + 0.004, z_u),
-                (x_front, z_u), (x_front, z_ft), (x_back, z_top)]
-        head = extrude_polygon(prof, W, axis="y", round_radius=0.003)
-        hx0, hx1 = min(x_back, x0 - rc - 0.0015), x_front
-        head = head ^ rounded_box((hx1 - hx0 + 1e-4, W, z_top - zb + 1e-4), min(0.3 * W, 0.008),
-                                  ((hx0 + hx1) / 2, 0, (zb + z_top) / 2))
-        rnz, lnz = p["nozzle_radius"], p["nozzle_length"]
-        nozzle = cylinder(rnz, lnz + 0.002, (x_front + lnz / 2 - 0.001, 0, z_n), axis="x", segments=32)
+        z_ft = z_top - p["head_drop"]
+        z_u = z_ft - p["front_height"]
+        return cls(a0, b0, Hb, Hb * (1 - p["shoulder"]), rn, x0, rc, z_cb, z_c, z_top, z_ft, z_u,
+                   z_u + p["front_height"] / 2, x0 - rc - p["head_back"], x0 + p["head_reach"], p["taper"])
 
-        # --- trigger: a stadium-section band swept along a curved centre line, thicker at the top
-        t, wt, Lt = p["trigger_thickness"], p["trigger_width"], p["trigger_length"]
-        t_top = min(t * p["trigger_taper"], wt - 0.003)
-        Lt = min(Lt, z_u - (Hb + 0.006))                    # stay above the shoulder
-        gap = min(p["trigger_gap"], reach - rc - t_top - 0.004)
-        x_t0 = x0 + rc + gap + t_top / 2                    # centre line at the top (back face = gap)
-        s = np.linspace(0.0, 1.0, _TRIGGER_NODES)
-        zt = z_u + 0.004 - (Lt + 0.004) * s
-        depth = (z_u + 0.004 - zt)                          # below the top node
-        xt = (x_t0 + p["trigger_tilt"] * depth + p["trigger_bow"] * Lt * np.sin(math.pi * s)
-              + p["trigger_flare"] * Lt * np.clip((s - 0.75) / 0.25, 0, 1) ** 2)
-        rt = np.where(s <= _TRIGGER_FLAT, t_top / 2,
-                      t_top / 2 + (t / 2 - t_top / 2) * (s - _TRIGGER_FLAT) / (1 - _TRIGGER_FLAT))
-        # keep the back face clear of the closure by the gap everywhere
-        xt = xt + max(0.0, float(np.max((x_t0 - t_top / 2) - (xt - rt))))
-        nodes = np.column_stack([xt, np.zeros_like(xt), zt])
-        trigger = None
-        for q0, q1, r0, r1 in zip(nodes[:-1], nodes[1:], rt[:-1], rt[1:]):
-            seg = hull(*[sphere(r, q + np.array([0, sy * (wt / 2 - r), 0]), 16)
-                         for q, r in ((q0, r0), (q1, r1)) for sy in (-1, 1)])
-            trigger = seg if trigger is None else trigger + seg
+    def half_widths(self, z: float) -> tuple[float, float]:
+        """Body half width and depth on the straight part: a linear taper from the base to the shoulder."""
+        f = 1 + (self.taper - 1) * z / self.zs
+        return self.a0 * f, self.b0 * f
 
-        solid = body + neck + cap + head + nozzle + trigger
-        mesh = to_trimesh(solid)
+    @property
+    def shroud_x0(self) -> float:
+        """The shroud's back end."""
+        return min(self.x_back, self.x0 - self.rc - 0.0015)
 
-        # --- keypoints
-        # trigger_top: on the lever's front face, just under the shroud
-        z_star = z_u - 0.006
-        j = int(np.searchsorted(-zt, -z_star)) - 1
-        j = min(max(j, 0), int(np.sum(s <= _TRIGGER_FLAT)) - 2)  # a segment of constant thickness
-        u = (zt[j] - z_star) / (zt[j] - zt[j + 1])
-        q = nodes[j] + u * (nodes[j + 1] - nodes[j])
-        dseg = nodes[j + 1] - nodes[j]
-        nrm = np.array([-dseg[2], 0.0, dseg[0]])            # the +x side normal of a downward segment
-        nrm = nrm / np.linalg.norm(nrm) * (1 if nrm[0] > 0 else -1)
-        trigger_top = q + nrm * t_top / 2
 
-        def top_z(x):  # the shroud's top edge (x_back, z_top) -> (x_front, z_ft)
-            return z_top + (z_ft - z_top) * (x - x_back) / (x_front - x_back)
+def _body(p, lay: _Layout):
+    """Loft of cross-sections (base fillet, straight wall, shoulder), the neck base on top."""
+    n_exp, rb, rn, zs, Hb = p["squareness"], p["base_round"], lay.rn, lay.zs, lay.Hb
+    rings = []
+    for th in np.linspace(0, math.pi / 2, _BASE_STEPS):
+        z = rb * (1 - math.cos(th))
+        a, b = lay.half_widths(z)
+        d = rb * (1 - math.sin(th))
+        rings.append(_superellipse(a - d, b - d, n_exp, 0.0, z))
+    z_mid = zs / 2
+    a, b = lay.half_widths(z_mid)
+    rings.append(_superellipse(a, b, n_exp, 0.0, z_mid))
+    a_s, b_s = lay.half_widths(zs)
+    for ph in np.linspace(0, math.pi / 2, _SHOULDER_STEPS):
+        k = math.cos(ph)
+        rings.append(_superellipse(rn + (a_s - rn) * k, rn + (b_s - rn) * k, 2 + (n_exp - 2) * k,
+                                   lay.x0 * (1 - k), zs + (Hb - zs) * math.sin(ph)))
+    return hull_points(np.concatenate(rings))
 
-        a_m, _ = half_widths(z_mid)
-        keypoints = {
-            "nozzle_tip": np.array([x_front + lnz, 0.0, z_n]),
-            "trigger_tip": nodes[-1] - np.array([0.0, 0.0, t / 2]),
-            "trigger_top": trigger_top,
-            "head_top": np.array([x0, 0.0, top_z(x0)]),
-            "base_center": np.array([0.0, 0.0, 0.0]),
-            "neck_back": np.array([x0 - rn, 0.0, (Hb + z_cb) / 2]),
-            "body_front": np.array([a_m, 0.0, z_mid]),
-        }
 
-        # --- regions
-        a_max, b_max = max(a0, a_s), max(b0, b_s)
-        tx0, tx1 = float(xt.min()) - t_top / 2 - 0.002, float(xt.max()) + t_top / 2 + 0.002
-        tz0 = float(zt[-1]) - t / 2 - 0.002
-        regions = {
-            "trigger": Region("trigger", (box_region(((tx0 + tx1) / 2, 0, (tz0 + z_u - 0.001) / 2),
-                                                     ((tx1 - tx0) / 2, wt / 2 + 0.002, (z_u - 0.001 - tz0) / 2)),)),
-            "head": Region("head", (  # over the closure at full height, in front of it only above the trigger
-                _box_between((hx0 - 0.003, -W / 2 - 0.003, z_c - 0.002),
-                             (x0 + rc + 0.006, W / 2 + 0.003, z_top + 0.003)),
-                _box_between((x0 + rc + 0.006, -W / 2 - 0.003, z_u - 0.0015),
-                             (x_front - 0.004, W / 2 + 0.003, z_top + 0.003)))),
-            "nozzle": Region("nozzle", (box_region((x_front + (lnz - 0.004) / 2 + 0.0015, 0, z_n),
-                                                   ((lnz + 0.004) / 2 + 0.0015, rnz + 0.004, rnz + 0.004)),)),
-            "neck": Region("neck", (box_region((x0, 0, (Hb + z_c) / 2), (rc + 0.003, rc + 0.003, (z_c - Hb) / 2)),)),
-            "body": Region("body", (box_region((0, 0, Hb / 2 - 0.0015),
-                                               (a_max + 0.004, b_max + 0.004, Hb / 2 + 0.0015)),)),
-        }
-        return GeneratedObject(mesh, keypoints, regions)
+def _neck_and_closure(p, lay: _Layout):
+    """The neck cylinder (reaching into the body) and the closure on it."""
+    neck = cylinder(lay.rn, lay.z_cb - lay.Hb + 0.004, (lay.x0, 0, (lay.Hb - 0.004 + lay.z_cb) / 2 + 0.0005))
+    cap = cylinder(lay.rc, p["cap_height"], (lay.x0, 0, (lay.z_cb + lay.z_c) / 2))
+    return neck, cap
+
+
+def _shroud(p, lay: _Layout):
+    """The sprayer head: a side profile in (x, z) extruded along y, its edges rounded."""
+    W, x0, rc, zb = p["head_width"], lay.x0, lay.rc, lay.z_c - 0.001
+    prof = [(x0 - rc - 0.0015, zb), (x0 + rc + 0.001, zb), (x0 + rc + 0.004, lay.z_u),
+            (lay.x_front, lay.z_u), (lay.x_front, lay.z_ft), (lay.x_back, lay.z_top)]
+    head = extrude_polygon(prof, W, axis="y", round_radius=0.003)
+    hx0, hx1 = lay.shroud_x0, lay.x_front
+    return head ^ rounded_box((hx1 - hx0 + 1e-4, W, lay.z_top - zb + 1e-4), min(0.3 * W, 0.008),
+                              ((hx0 + hx1) / 2, 0, (zb + lay.z_top) / 2))
+
+
+def _nozzle(p, lay: _Layout):
+    lnz = p["nozzle_length"]
+    return cylinder(p["nozzle_radius"], lnz + 0.002, (lay.x_front + lnz / 2 - 0.001, 0, lay.z_n), axis="x",
+                    segments=32)
+
+
+@dataclass
+class _Trigger:
+    """The trigger lever: its centre line ``nodes`` (N, 3) at parameters ``s`` (N,), half thickness
+    ``radii`` (N,), thickness at the top ``t_top``, and the solid."""
+
+    nodes: np.ndarray
+    s: np.ndarray
+    radii: np.ndarray
+    t_top: float
+    solid: object
+
+
+def _trigger(p, lay: _Layout) -> _Trigger:
+    """A stadium-section band swept along a curved centre line, thicker at the top."""
+    t, wt, Lt = p["trigger_thickness"], p["trigger_width"], p["trigger_length"]
+    t_top = min(t * p["trigger_taper"], wt - 0.003)
+    Lt = min(Lt, lay.z_u - (lay.Hb + 0.006))            # stay above the shoulder
+    gap = min(p["trigger_gap"], p["head_reach"] - lay.rc - t_top - 0.004)
+    x_t0 = lay.x0 + lay.rc + gap + t_top / 2            # centre line at the top (back face = gap)
+    s = np.linspace(0.0, 1.0, _TRIGGER_NODES)
+    zt = lay.z_u + 0.004 - (Lt + 0.004) * s
+    depth = (lay.z_u + 0.004 - zt)                      # below the top node
+    xt = (x_t0 + p["trigger_tilt"] * depth + p["trigger_bow"] * Lt * np.sin(math.pi * s)
+          + p["trigger_flare"] * Lt * np.clip((s - 0.75) / 0.25, 0, 1) ** 2)
+    rt = np.where(s <= _TRIGGER_FLAT, t_top / 2,
+                  t_top / 2 + (t / 2 - t_top / 2) * (s - _TRIGGER_FLAT) / (1 - _TRIGGER_FLAT))
+    # keep the back face clear of the closure by the gap everywhere
+    xt = xt + max(0.0, float(np.max((x_t0 - t_top / 2) - (xt - rt))))
+    nodes = np.column_stack([xt, np.zeros_like(xt), zt])
+    solid = None
+    for q0, q1, r0, r1 in zip(nodes[:-1], nodes[1:], rt[:-1], rt[1:]):
+        seg = hull(*[sphere(r, q + np.array([0, sy * (wt / 2 - r), 0]), 16)
+                     for q, r in ((q0, r0), (q1, r1)) for sy in (-1, 1)])
+        solid = seg if solid is None else solid + seg
+    return _Trigger(nodes, s, rt, t_top, solid)
+
+
+def _keypoints(p, lay: _Layout, trig: _Trigger) -> dict[str, np.ndarray]:
+    nodes, zt = trig.nodes, trig.nodes[:, 2]
+    # trigger_top: on the lever's front face, just under the shroud
+    z_star = lay.z_u - 0.006
+    j = int(np.searchsorted(-zt, -z_star)) - 1
+    j = min(max(j, 0), int(np.sum(trig.s <= _TRIGGER_FLAT)) - 2)  # a segment of constant thickness
+    u = (zt[j] - z_star) / (zt[j] - zt[j + 1])
+    q = nodes[j] + u * (nodes[j + 1] - nodes[j])
+    dseg = nodes[j + 1] - nodes[j]
+    nrm = np.array([-dseg[2], 0.0, dseg[0]])            # the +x side normal of a downward segment
+    nrm = nrm / np.linalg.norm(nrm) * (1 if nrm[0] > 0 else -1)
+
+    def top_z(x):  # the shroud's top edge (x_back, z_top) -> (x_front, z_ft)
+        return lay.z_top + (lay.z_ft - lay.z_top) * (x - lay.x_back) / (lay.x_front - lay.x_back)
+
+    z_mid = lay.zs / 2
+    a_m, _ = lay.half_widths(z_mid)
+    return {
+        "nozzle_tip": np.array([lay.x_front + p["nozzle_length"], 0.0, lay.z_n]),
+        "trigger_tip": nodes[-1] - np.array([0.0, 0.0, p["trigger_thickness"] / 2]),
+        "trigger_top": q + nrm * trig.t_top / 2,
+        "head_top": np.array([lay.x0, 0.0, top_z(lay.x0)]),
+        "base_center": np.array([0.0, 0.0, 0.0]),
+        "neck_back": np.array([lay.x0 - lay.rn, 0.0, (lay.Hb + lay.z_cb) / 2]),
+        "body_front": np.array([a_m, 0.0, z_mid]),
+    }
+
+
+def _regions(p, lay: _Layout, trig: _Trigger) -> dict[str, Region]:
+    a_s, b_s = lay.half_widths(lay.zs)
+    a_max, b_max = max(lay.a0, a_s), max(lay.b0, b_s)
+    xt, zt, t_top, t = trig.nodes[:, 0], trig.nodes[:, 2], trig.t_top, p["trigger_thickness"]
+    wt, W, lnz, rnz = p["trigger_width"], p["head_width"], p["nozzle_length"], p["nozzle_radius"]
+    x0, rc, z_u, z_c, Hb = lay.x0, lay.rc, lay.z_u, lay.z_c, lay.Hb
+    tx0, tx1 = float(xt.min()) - t_top / 2 - 0.002, float(xt.max()) + t_top / 2 + 0.002
+    tz0 = float(zt[-1]) - t / 2 - 0.002
+    return {
+        "trigger": Region("trigger", (box_region(((tx0 + tx1) / 2, 0, (tz0 + z_u - 0.001) / 2),
+                                                 ((tx1 - tx0) / 2, wt / 2 + 0.002, (z_u - 0.001 - tz0) / 2)),)),
+        "head": Region("head", (  # over the closure at full height, in front of it only above the trigger
+            _box_between((lay.shroud_x0 - 0.003, -W / 2 - 0.003, z_c - 0.002),
+                         (x0 + rc + 0.006, W / 2 + 0.003, lay.z_top + 0.003)),
+            _box_between((x0 + rc + 0.006, -W / 2 - 0.003, z_u - 0.0015),
+                         (lay.x_front - 0.004, W / 2 + 0.003, lay.z_top + 0.003)))),
+        "nozzle": Region("nozzle", (box_region((lay.x_front + (lnz - 0.004) / 2 + 0.0015, 0, lay.z_n),
+                                               ((lnz + 0.004) / 2 + 0.0015, rnz + 0.004, rnz + 0.004)),)),
+        "neck": Region("neck", (box_region((x0, 0, (Hb + z_c) / 2), (rc + 0.003, rc + 0.003, (z_c - Hb) / 2)),)),
+        "body": Region("body", (box_region((0, 0, Hb / 2 - 0.0015),
+                                           (a_max + 0.004, b_max + 0.004, Hb / 2 + 0.0015)),)),
+    }
