@@ -23,6 +23,21 @@ def int_at_least(least: int):
     return parse
 
 
+def float_in(low: float, high: float = float("inf"), high_open: bool = False):
+    """An argparse ``type``: a finite number in [low, high] (or [low, high) with ``high_open``)."""
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+        if not (low <= value and (value < high if high_open else value <= high)) or value != value:
+            top = "" if high == float("inf") else f" and {'below' if high_open else 'at most'} {high:g}"
+            raise argparse.ArgumentTypeError(f"{text} is out of range; give a number >= {low:g}{top}")
+        return value
+    parse.__name__ = f"number >= {low:g}"
+    return parse
+
+
 def registry(load: str):
     """The plugin registry with ``load`` ('hands' or 'categories') loaded; plugin problems go to stderr."""
     from dexfg_framework.registry import get_registry

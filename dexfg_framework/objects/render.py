@@ -11,6 +11,7 @@ from dexfg_framework.viz import bounds, mesh_triangles, panel, save_figure
 
 if TYPE_CHECKING:
     from dexfg_framework.objects.mesh import ObjectMesh
+    from dexfg_framework.objects.scan import PartialScan
 
 _REGION_COLOURS = [(0.95, 0.55, 0.15), (0.2, 0.6, 0.9), (0.3, 0.75, 0.3), (0.8, 0.3, 0.7), (0.9, 0.8, 0.2),
                    (0.5, 0.5, 0.9)]
@@ -55,4 +56,41 @@ def render_object(obj: ObjectMesh, out: str | Path, title: str | None = None, si
     ext = np.round(obj.mesh.extents * 100, 1)
     fig.suptitle(title or f"{ext[0]} x {ext[1]} x {ext[2]} cm", fontsize=10)
     fig.subplots_adjust(left=0, right=1, top=0.9, bottom=0.1, wspace=0)
+    return save_figure(fig, out, dpi=100)
+
+
+def render_scan(obj: ObjectMesh, scan: PartialScan, out: str | Path, title: str | None = None,
+                size: float = 4.0) -> Path:
+    """A partial scan beside its object: the depth image, then the cloud (blue, outliers red) over the
+    translucent mesh seen from the camera and from 90 degrees to its side."""
+    import matplotlib  # lazy: plotting, only when a picture is asked for
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # lazy: plotting, only when a picture is asked for
+    import matplotlib.ticker  # lazy: plotting, only when a picture is asked for
+
+    fig = plt.figure(figsize=(3 * size, size + 0.4), dpi=100)
+    ax = fig.add_subplot(1, 3, 1)
+    depth = np.full((scan.intrinsics.height, scan.intrinsics.width), np.nan)
+    depth[scan.pixels[:, 1], scan.pixels[:, 0]] = scan.in_camera_frame()[:, 2]
+    (u0, v0), (u1, v1) = scan.pixels.min(0) - 4, scan.pixels.max(0) + 5  # the object's part of the image
+    image = ax.imshow(depth[max(v0, 0):v1, max(u0, 0):u1], cmap="viridis")
+    bar = fig.colorbar(image, ax=ax, fraction=0.05, pad=0.02, label="depth (m)", orientation="horizontal")
+    bar.ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%.2f"))
+    ax.set_title(f"depth image, cropped ({len(scan.points)} points)", fontsize=9)
+    ax.set_axis_off()
+    tris, cols = _object_triangles(obj)
+    centre, half = bounds(tris, 1.05)
+    eye = scan.camera_pose[:3, 3] - centre
+    azim = float(np.degrees(np.arctan2(eye[1], eye[0])))
+    elev = float(np.degrees(np.arcsin(eye[2] / np.linalg.norm(eye))))
+    pts = scan.in_object_frame()
+    # from the camera the cloud covers the object; from the side it is a shell on the camera's side
+    for k, (label, e, a) in enumerate([("from the camera", elev, azim),
+                                       ("from the side (camera on the left)", 0.0, azim + 90)]):
+        ax3 = panel(fig, k + 1, 3, label, e, a, tris, cols, centre, half, alpha=0.25)
+        ax3.scatter(*pts[~scan.outlier].T, s=0.6, c="tab:blue", depthshade=False, zorder=5)
+        ax3.scatter(*pts[scan.outlier].T, s=2.0, c="red", depthshade=False, zorder=6)
+    fig.suptitle(title or "partial scan", fontsize=10)
+    fig.subplots_adjust(left=0.02, right=0.98, top=0.88, bottom=0.12, wspace=0.05)
     return save_figure(fig, out, dpi=100)
