@@ -142,13 +142,14 @@ class GraspEvaluator:
         return {k: (round(v, 6) if isinstance(v, float) else v) for k, v in out.items()}
 
 
+#: evaluators kept by a worker process across records: (hand, category, settings hash) -> evaluator
 _WORKER: dict = {}
 
 
 def _evaluate_in_worker(args):
     hand, category, cfg, record, threads = args
     torch.set_num_threads(threads)
-    key = (hand, category)
+    key = (hand, category, cfg.hash())  # an evaluator is built for its settings (simulate or not, ...)
     if key not in _WORKER:
         if len(_WORKER) >= 4:  # keep memory bounded; records come sorted by hand and category
             _WORKER.pop(next(iter(_WORKER)))

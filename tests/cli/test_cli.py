@@ -1,17 +1,15 @@
-"""The ``dexfg hands`` commands, run as a user runs them (subprocess, exit codes, no tracebacks)."""
+"""The ``dexfg hands`` commands, run as a user runs them (exit codes, output, no tracebacks): in this
+process through ``support.run_dexfg``, and once in a fresh interpreter (``python -m``)."""
 from __future__ import annotations
 
 import json
 import subprocess
-import sys
 
-from support import BUILTIN_HANDS, EXPECTED_DOF_DOA
-
-DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
+from support import BUILTIN_HANDS, DEXFG, EXPECTED_DOF_DOA, run_dexfg
 
 
-def run(*args, **kw):
-    return subprocess.run(DEXFG + list(args), capture_output=True, text=True, **kw)
+def run(*args):
+    return run_dexfg(args)
 
 
 def test_hands_list_json_has_the_promised_fields():
@@ -45,7 +43,8 @@ def test_hands_show_json_and_text():
 
 
 def test_unknown_hand_suggests_and_exits_2():
-    r = run("hands", "show", "shadw")
+    # a real process: the user's error is a message and exit code 2, not a traceback
+    r = subprocess.run(DEXFG + ["hands", "show", "shadw"], capture_output=True, text=True, check=False)
     assert r.returncode == 2
     assert "no hand 'shadw'" in r.stderr and "Did you mean 'shadow'?" in r.stderr
     assert "Traceback" not in r.stderr

@@ -4,20 +4,17 @@ from __future__ import annotations
 import json
 import os
 import re
-import subprocess
-import sys
 
 import pytest
 import torch
 import yaml
 
-from support import ROOT
+from support import ROOT, run_dexfg
 from dexfg_framework.contact.demo import load_demo
 from dexfg_framework.errors import DexfgError, SpecError
 from dexfg_framework.registry import get_registry
 
 BLOCKS = ROOT / "plugins" / "dexfg-example-category" / "src" / "dexfg_example_category" / "blocks"
-DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
 # the human palm flat on the top of block_tall (7 cm high): palm frame z pointing down
 PALM_ON_TOP = {"schema_version": 1, "category": "example_blocks", "instance": "block_tall", "hand": "human",
                "description": "palm on the top", "wrist": {"position": [0.0, -0.03, 0.07],
@@ -88,20 +85,18 @@ def test_contact_and_author_commands(tmp_path):
     env = dict(os.environ, DEXFG_CATEGORY_PATH=str(BLOCKS))
     demo = _write(tmp_path, {**PALM_ON_TOP, "targets": {"palm_center": "top"}})
     png = tmp_path / "c.png"
-    r = subprocess.run(DEXFG + ["contact", "--demo", str(demo), "--out", str(png), "--json",
-                                "--save", str(tmp_path / "m.npz")], capture_output=True, text=True, env=env)
+    r = run_dexfg(["contact", "--demo", str(demo), "--out", str(png), "--json", "--save", str(tmp_path / "m.npz")],
+                  env=env)
     assert r.returncode == 0, r.stderr
     summary = json.loads(r.stdout)
     assert summary["segment_counts"]["palm"] == max(summary["segment_counts"].values())
     assert png.read_bytes()[:4] == b"\x89PNG" and (tmp_path / "m.npz").is_file()
     out = tmp_path / "authored.demo.yaml"
-    r = subprocess.run(DEXFG + ["demo", "author", str(demo), "--out", str(out), "--steps", "15", "--starts", "2"],
-                       capture_output=True, text=True, env=env)
+    r = run_dexfg(["demo", "author", str(demo), "--out", str(out), "--steps", "15", "--starts", "2"], env=env)
     assert r.returncode == 0, r.stderr
     authored = yaml.safe_load(out.read_text())
     assert authored["authoring"]["steps"] == 15 and "palm_center" in r.stdout
-    no_demo = subprocess.run(DEXFG + ["contact", "--category", "example_blocks"], capture_output=True, text=True,
-                             env=env)
+    no_demo = run_dexfg(["contact", "--category", "example_blocks"], env=env)
     assert no_demo.returncode == 2 and "has no demonstrations" in no_demo.stderr
 
 

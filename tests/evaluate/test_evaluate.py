@@ -189,6 +189,11 @@ def test_dexfg_eval_cli_json_and_report(tmp_path, capsys):
     assert main(["eval", str(out), "--json", "--workers", "1"]) == 0
     assert json.loads(capsys.readouterr().out) == {k: v for k, v in s.items()}
     assert len((out / "evaluation.jsonl").read_text().splitlines()) == 2
+    # the same process asked for other settings gets them: an evaluator is kept per settings, not
+    # only per hand and category (a --no-sim run after a simulated one must not simulate)
+    assert main(["eval", str(out), "--json", "--workers", "1", "--no-sim"]) == 0
+    no_sim = json.loads(capsys.readouterr().out)
+    assert no_sim.get("success_rate") is None and no_sim["n_grasps"] == 2
 
 
 def test_dexfg_eval_refuses_a_folder_that_is_not_a_dataset(tmp_path, capsys):

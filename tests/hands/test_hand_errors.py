@@ -1,19 +1,14 @@
 """Bad hand folders and bad inputs give messages naming the file, field (line) and value."""
 from __future__ import annotations
 
-import subprocess
-import sys
-
 import pytest
 import torch
 import trimesh
 
-from support import hand_model, EXAMPLE_HAND
+from support import hand_model, run_dexfg, EXAMPLE_HAND
 from dexfg_framework.errors import DexfgError, SpecError
 from dexfg_framework.hands.checks import check_hand
 from dexfg_framework.hands.description import load_hand_folder
-
-DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
 
 
 def _edit(path, old, new):
@@ -129,9 +124,9 @@ def test_cli_check_lists_problems_without_traceback(hand_copy):
     f = hand_copy()
     _edit(f / "anchors.yaml", "link: index_link2, xyz: [0.00636", "link: index_lnk2, xyz: [0.00636")
     _edit(f / "hand.yaml", "  thumb_link1: thumb_middle", "  thumb_lnk1: thumb_middle")
-    r = subprocess.run(DEXFG + ["hands", "check", str(f)], capture_output=True, text=True)
+    r = run_dexfg(["hands", "check", str(f)])
     assert r.returncode == 1
     assert "Traceback" not in r.stderr
     assert "index_lnk2" in r.stderr and "thumb_lnk1" in r.stderr
-    ok = subprocess.run(DEXFG + ["hands", "check", str(EXAMPLE_HAND)], capture_output=True, text=True)
+    ok = run_dexfg(["hands", "check", str(EXAMPLE_HAND)])
     assert ok.returncode == 0 and ok.stdout.strip().endswith(": ok")

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from support import REFERENCE, ROOT, requires_reference
+from support import DEXFG, REFERENCE, ROOT, requires_reference, run_dexfg
 from dexfg_framework.errors import SpecError
 from dexfg_framework.objects.category import check_category_folder
 from dexfg_framework.objects.mesh import load_mesh_file
@@ -18,7 +18,6 @@ from dexfg_framework.registry import get_registry
 CATEGORIES = ["camera", "flashlight", "hammer", "key", "knife", "mug", "pen", "phone", "scissors", "spray_bottle"]
 EXAMPLE_CATEGORY = ROOT / "plugins" / "dexfg-example-category"
 BLOCKS = EXAMPLE_CATEGORY / "src" / "dexfg_example_category" / "blocks"
-DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
 
 
 @pytest.fixture(scope="module")
@@ -140,21 +139,21 @@ def test_category_folder_problems_name_file_and_field(tmp_path):
 
 
 def test_cli_categories_list_show_check(tmp_path):
-    r = subprocess.run(DEXFG + ["categories", "list", "--json"], capture_output=True, text=True, check=True)
+    r = run_dexfg(["categories", "list", "--json"])
+    assert r.returncode == 0, r.stderr
     rows = {row["name"]: row for row in __import__("json").loads(r.stdout)}
     assert sorted(rows) == CATEGORIES
     for row in rows.values():
         assert {"name", "instances", "test_instances", "keypoints", "demos", "source"} <= set(row)
         assert row["instances"] >= 16 and row["test_instances"] >= 4 and len(row["keypoints"]) >= 5
     png = tmp_path / "key.png"
-    r = subprocess.run(DEXFG + ["categories", "show", "key", "--instance", "3", "--render", str(png)],
-                       capture_output=True, text=True)
+    r = run_dexfg(["categories", "show", "key", "--instance", "3", "--render", str(png)])
     assert r.returncode == 0 and png.read_bytes()[:4] == b"\x89PNG"
-    bad = subprocess.run(DEXFG + ["categories", "show", "muggs"], capture_output=True, text=True)
+    bad = run_dexfg(["categories", "show", "muggs"])
     assert bad.returncode == 2 and "Did you mean 'mug'?" in bad.stderr and "Traceback" not in bad.stderr
-    ok = subprocess.run(DEXFG + ["categories", "check", str(BLOCKS)], capture_output=True, text=True)
+    ok = run_dexfg(["categories", "check", str(BLOCKS)])
     assert ok.returncode == 0, ok.stderr
-    missing = subprocess.run(DEXFG + ["categories", "check", str(tmp_path)], capture_output=True, text=True)
+    missing = run_dexfg(["categories", "check", str(tmp_path)])
     assert missing.returncode == 1 and "no category.yaml" in missing.stderr
 
 
@@ -178,6 +177,6 @@ def test_category_check_reports_bad_shape_training(tmp_path):
     shutil.copytree(BLOCKS, folder)
     spec = folder / "category.yaml"
     spec.write_text(spec.read_text() + "shape_training: {w_warp: 1.0, warp_prior: sideways}\n")
-    r = subprocess.run(DEXFG + ["categories", "check", str(folder)], capture_output=True, text=True)
+    r = run_dexfg(["categories", "check", str(folder)])
     assert r.returncode == 1 and "shape_training.warp_prior: 'sideways' is not one of box, identity, registration" in r.stderr, r.stderr
     assert "Traceback" not in r.stderr

@@ -3,14 +3,12 @@ from __future__ import annotations
 
 import json
 import os
-import subprocess
-import sys
 from dataclasses import replace
 
 import numpy as np
 import pytest
 import torch
-from support import ROOT
+from support import ROOT, run_dexfg
 
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.registry import get_registry
@@ -19,7 +17,6 @@ from dexfg_framework.shape.samples import SampleConfig, sdf_samples
 from dexfg_framework.shape.train import TrainConfig, train_shape_model
 
 BLOCKS = ROOT / "plugins" / "dexfg-example-category" / "src" / "dexfg_example_category" / "blocks"
-DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
 TINY = TrainConfig(steps=300, instances_per_step=2, points_per_instance=1024, checkpoint_every=50, lr=3e-3,
                    model=ShapeModelConfig(latent_dim=8, warp_hidden=32, warp_steps=2, template_hidden=64,
                                           template_layers=3, fourier_bands=1),
@@ -153,21 +150,19 @@ def test_correspondence_maps_the_template_onto_itself_and_diffuses_contact(tiny,
 def test_train_and_eval_commands(tmp_path, blocks, tiny):
     _, weights = tiny
     env = dict(os.environ, DEXFG_CATEGORY_PATH=str(BLOCKS))
-    r = subprocess.run(DEXFG + ["correspond", "eval", "--category", "example_blocks", "--weights", str(weights),
-                                "--json"], capture_output=True, text=True, env=env)
+    r = run_dexfg(["correspond", "eval", "--category", "example_blocks", "--weights", str(weights), "--json"],
+                  env=env)
     assert r.returncode == 0, r.stderr
     import json
 
     res = json.loads(r.stdout)
     assert {"pck_0.01", "pck_0.02", "n_keypoints", "baseline"} <= set(res)
     assert res["n_keypoints"] == 5 and 0.0 <= res["pck_0.02"] <= 1.0
-    r = subprocess.run(DEXFG + ["correspond", "eval", "--category", "example_blocks"], capture_output=True,
-                       text=True, env=env)
+    r = run_dexfg(["correspond", "eval", "--category", "example_blocks"], env=env)
     assert r.returncode == 2 and "train one with `dexfg train shape" in r.stderr and "Traceback" not in r.stderr
     existing = tmp_path / "w.safetensors"
     existing.write_bytes(b"x")
-    r = subprocess.run(DEXFG + ["train", "shape", "--category", "example_blocks", "--out", str(existing)],
-                       capture_output=True, text=True, env=env)
+    r = run_dexfg(["train", "shape", "--category", "example_blocks", "--out", str(existing)], env=env)
     assert r.returncode == 2 and "--force" in r.stderr
 
 
@@ -221,8 +216,8 @@ def test_train_command_refuses_bad_settings_clearly(blocks, tmp_path):
     for flag, said in ((["--set", "w_pair"], "expected NAME=VALUE"),
                        (["--set", "samples.bogus=1"], "--set.samples.bogus: unknown setting"),
                        (["--set", "lr=fast"], "--set.lr: expected float, got 'fast'")):
-        r = subprocess.run(DEXFG + ["train", "shape", "--category", "example_blocks", "--out",
-                                    str(tmp_path / "x.safetensors"), *flag], capture_output=True, text=True, env=env)
+        r = run_dexfg(["train", "shape", "--category", "example_blocks", "--out", str(tmp_path / "x.safetensors"),
+                       *flag], env=env)
         assert r.returncode == 2 and said in r.stderr and "Traceback" not in r.stderr, r.stderr
         assert not (tmp_path / "x.safetensors").exists()
 

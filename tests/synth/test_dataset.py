@@ -16,11 +16,11 @@ from pathlib import Path
 
 import pytest
 
+from support import run_dexfg
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.synth.dataset import (DatasetBusyError, DatasetWarning, GraspDataset, WriterLock,
                                            read_manifest)
 
-DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
 TINY = ["--hand", "parallel_gripper", "--category", "mug", "--steps", "4", "--seeds", "2", "--no-refine",
         "--threads", "1"]
 
@@ -35,8 +35,7 @@ def _tree(folder: Path) -> dict[str, str]:
 def made(tmp_path_factory) -> Path:
     """A real three-record dataset (parallel gripper on three mugs, a few optimisation steps)."""
     out = tmp_path_factory.mktemp("made") / "ds"
-    r = subprocess.run(DEXFG + ["synth", *TINY, "--instances", "0", "1", "2", "--out", str(out)],
-                       capture_output=True, text=True)
+    r = run_dexfg(["synth", *TINY, "--instances", "0", "1", "2", "--out", str(out)])
     assert r.returncode == 0, r.stderr
     return out
 
@@ -79,13 +78,12 @@ def test_a_read_changes_no_byte_and_reports_every_damaged_line(damaged):
 
 def test_cli_show_and_eval_of_a_damaged_dataset_change_nothing_and_exit_2(damaged):
     records = _tree(damaged)
-    r = subprocess.run(DEXFG + ["dataset", "show", str(damaged), "--json"], capture_output=True, text=True)
+    r = run_dexfg(["dataset", "show", str(damaged), "--json"])
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert json.loads(r.stdout)["records"] == 3
     assert "shard-00000.jsonl: line 5: not UTF-8 text" in r.stderr and "dexfg dataset repair" in r.stderr
     assert _tree(damaged) == records
-    r = subprocess.run(DEXFG + ["eval", str(damaged), "--no-sim", "--workers", "1", "--json"],
-                       capture_output=True, text=True)
+    r = run_dexfg(["eval", str(damaged), "--no-sim", "--workers", "1", "--json"])
     assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
     assert "line 2: not JSON" in r.stderr
     # the evaluation cache is eval's own file; every dataset file is as it was
@@ -104,7 +102,7 @@ def test_a_writer_moves_damaged_lines_to_quarantine_and_loses_no_byte(damaged):
     after = sorted(shard.read_bytes().splitlines(keepends=True) + quarantine.read_bytes().splitlines(keepends=True))
     assert after == before
     assert [json.loads(x)["key"] for x in shard.read_bytes().splitlines()] == ["mug_000", "mug_001", "mug_002"]
-    r = subprocess.run(DEXFG + ["dataset", "show", str(damaged)], capture_output=True, text=True)
+    r = run_dexfg(["dataset", "show", str(damaged)])
     assert r.returncode == 0 and "warning" not in r.stderr
 
 
@@ -115,8 +113,7 @@ def test_a_second_writer_is_refused_naming_the_holder_and_writes_nothing(made, t
     with WriterLock(ds):
         with pytest.raises(DatasetBusyError, match=f"pid {os.getpid()} on host {socket.gethostname()}"):
             WriterLock(ds).acquire()
-        r = subprocess.run(DEXFG + ["synth", *TINY, "--instances", "0", "1", "2", "3", "--out", str(ds)],
-                           capture_output=True, text=True)
+        r = run_dexfg(["synth", *TINY, "--instances", "0", "1", "2", "3", "--out", str(ds)])
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert f"pid {os.getpid()}" in r.stderr and socket.gethostname() in r.stderr
     assert {k: v for k, v in _tree(ds).items() if k != "writer.lock"} == \
@@ -146,8 +143,7 @@ def test_the_lock_of_a_killed_writer_is_taken_over(tmp_path):
 
 
 def test_a_resumed_run_into_a_damaged_dataset_keeps_every_record_once(damaged):
-    r = subprocess.run(DEXFG + ["synth", *TINY, "--instances", "0", "1", "2", "3", "--out", str(damaged)],
-                       capture_output=True, text=True)
+    r = run_dexfg(["synth", *TINY, "--instances", "0", "1", "2", "3", "--out", str(damaged)])
     assert r.returncode == 0, r.stderr
     assert "moved 5 damaged line(s)" in r.stderr
     keys = [json.loads(x)["key"] for x in (damaged / "shards" / "shard-00000.jsonl").read_bytes().splitlines()]
@@ -165,8 +161,7 @@ def test_a_resumed_run_into_a_damaged_dataset_keeps_every_record_once(damaged):
 ])
 def test_bad_numbers_exit_2_and_write_nothing(tmp_path, args, message):
     out = tmp_path / "out"
-    r = subprocess.run(DEXFG + ["synth", "--hand", "shadow", "--category", "mug", *args, "--out", str(out)],
-                       capture_output=True, text=True)
+    r = run_dexfg(["synth", "--hand", "shadow", "--category", "mug", *args, "--out", str(out)])
     assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr
     assert not out.exists()
 
@@ -180,19 +175,17 @@ def test_bad_out_folders_are_refused_before_any_setup(made, tmp_path):
     cases = [(a_file, "is a file, not a dataset folder"), (a_file / "sub", "cannot be created, "),
              (other, "is not a DexFG dataset")]
     for out, message in cases:
-        r = subprocess.run(DEXFG + ["synth", *TINY, "--out", str(out)], capture_output=True, text=True)
+        r = run_dexfg(["synth", *TINY, "--out", str(out)])
         assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr, (out, r.stderr)
     assert a_file.read_text() == "keep me" and sorted(p.name for p in other.iterdir()) == ["notes.txt"]
     # another run's dataset (other settings) is refused by its manifest, before any work
     before = _tree(made)
-    r = subprocess.run(DEXFG + ["synth", *TINY[:-3], "--threads", "1", "--out", str(made)],
-                       capture_output=True, text=True)
+    r = run_dexfg(["synth", *TINY[:-3], "--threads", "1", "--out", str(made)])
     assert r.returncode == 2 and "config_hash" in r.stderr
     assert _tree(made) == before
     # an unknown hand found after the lock was taken: the folder made for it is removed again
     fresh = tmp_path / "fresh"
-    r = subprocess.run(DEXFG + ["synth", "--hand", "shadw", "--category", "mug", "--out", str(fresh)],
-                       capture_output=True, text=True)
+    r = run_dexfg(["synth", "--hand", "shadw", "--category", "mug", "--out", str(fresh)])
     assert r.returncode == 2 and "shadow" in r.stderr and not fresh.exists()
 
 
@@ -202,6 +195,6 @@ def test_malformed_manifests_are_clear_errors(made, tmp_path):
         shutil.copytree(made, ds)
         (ds / "manifest.json").write_bytes(content)
         for cmd in (["dataset", "show", str(ds)], ["eval", str(ds), "--no-sim"]):
-            r = subprocess.run(DEXFG + cmd, capture_output=True, text=True)
+            r = run_dexfg(cmd)
             assert r.returncode == 2 and "manifest.json: damaged manifest" in r.stderr, (name, cmd, r.stderr)
             assert "Traceback" not in r.stderr

@@ -4,18 +4,15 @@ from __future__ import annotations
 import json
 import signal
 import subprocess
-import sys
 import time
 
 import numpy as np
 import pytest
 import torch
 
-from support import ROOT, hand_model
+from support import DEXFG, ROOT, hand_model, run_dexfg
 from dexfg_framework.optim.losses import LossWeights, grasp_losses
 from dexfg_framework.optim.target import GraspTarget
-
-DEXFG = [sys.executable, "-m", "dexfg_framework.cli.main"]
 
 
 class _Box:
@@ -172,30 +169,27 @@ def test_killed_run_resumes_to_exactly_the_uninterrupted_records(tmp_path):
     p.wait()
     with open(shard, "a") as f:  # as if the kill had cut a record in half
         f.write('{"key": "mug_00')
-    r = subprocess.run(DEXFG + args + ["--out", str(killed)], capture_output=True, text=True)
+    r = run_dexfg(args + ["--out", str(killed)])
     assert r.returncode == 0, r.stderr
-    r = subprocess.run(DEXFG + args + ["--out", str(straight)], capture_output=True, text=True)
+    r = run_dexfg(args + ["--out", str(straight)])
     assert r.returncode == 0, r.stderr
     a, b = _records(killed), _records(straight)
     assert sorted(a) == sorted(b) == ["mug_000", "mug_001", "mug_002"]
     assert all(len(v) == 1 for v in a.values())
     assert a == b
-    r = subprocess.run(DEXFG + ["dataset", "show", str(killed), "--json"], capture_output=True, text=True)
+    r = run_dexfg(["dataset", "show", str(killed), "--json"])
     s = json.loads(r.stdout)
     assert s["records"] == 3 and s["hand"] == "parallel_gripper" and s["category"] == "mug"
     # a different configuration into the same folder is refused, not mixed in
-    r = subprocess.run(DEXFG + [a for a in args if a != "--no-refine"] + ["--out", str(killed)],
-                       capture_output=True, text=True)
+    r = run_dexfg([a for a in args if a != "--no-refine"] + ["--out", str(killed)])
     assert r.returncode == 2 and "config_hash" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_bad_synth_arguments_fail_clearly(tmp_path):
-    r = subprocess.run(DEXFG + ["synth", "--hand", "shadw", "--category", "mug", "--out", str(tmp_path / "x")],
-                       capture_output=True, text=True)
+    r = run_dexfg(["synth", "--hand", "shadw", "--category", "mug", "--out", str(tmp_path / "x")])
     assert r.returncode == 2 and "shadow" in r.stderr and "Traceback" not in r.stderr
     assert not (tmp_path / "x").exists()
-    r = subprocess.run(DEXFG + ["synth", "--hand", "shadow", "--category", "mug", "--off", "lambda9",
-                                "--out", str(tmp_path / "y")], capture_output=True, text=True)
+    r = run_dexfg(["synth", "--hand", "shadow", "--category", "mug", "--off", "lambda9", "--out", str(tmp_path / "y")])
     assert r.returncode == 2 and "lambda9" in r.stderr
 
 
