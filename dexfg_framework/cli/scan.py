@@ -1,4 +1,5 @@
-"""``dexfg scan``: a single-view partial point cloud of a category instance (a virtual depth camera)."""
+"""``dexfg scan`` (a single-view partial point cloud of a category instance, from a virtual depth
+camera) and ``dexfg complete`` (shape completion of such a cloud with the category's shape model)."""
 from __future__ import annotations
 
 import json
@@ -26,6 +27,18 @@ def add_parser(sub) -> None:
     s.add_argument("--render", metavar="PNG", help="also a picture: depth image and cloud over the mesh")
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_scan)
+
+    c = sub.add_parser("complete", help="complete an object's shape from a single-view point cloud")
+    c.add_argument("--points", required=True, help="the cloud: .ply (a `dexfg scan` file carries its camera), "
+                                                    ".npy or .xyz; without a camera pose, the camera frame")
+    c.add_argument("--category", required=True)
+    c.add_argument("--out", required=True, help="the completed mesh (.ply, .obj, .stl or .off), in the cloud's frame")
+    c.add_argument("--iterations", type=int_at_least(0), default=None, help="optimisation steps (default 300)")
+    c.add_argument("--seed", type=int_at_least(0), default=0)
+    c.add_argument("--threads", type=int_at_least(1), default=None, help="torch CPU threads")
+    c.add_argument("--render", metavar="PNG", help="also a picture: cloud, completion and (when known) truth")
+    c.add_argument("--json", action="store_true")
+    c.set_defaults(func=cmd_complete)
 
 
 def cmd_scan(args) -> int:
@@ -68,3 +81,87 @@ def cmd_scan(args) -> int:
     else:
         print(f"{out}: {len(scan.points)} points of {obj.name} from view {args.view} ({scan.frame} frame)")
     return 0
+
+
+_MESH_SUFFIXES = (".ply", ".obj", ".stl", ".off")
+
+
+def cmd_complete(args) -> int:
+    import numpy as np
+    import torch
+
+    from dexfg_framework.atomic import atomic_path
+    from dexfg_framework.cli.common import registry
+    from dexfg_framework.errors import DexfgError
+    from dexfg_framework.objects.cloud import camera_pose_of, read_cloud
+    from dexfg_framework.shape.complete import CompletionConfig, complete_shape
+    from dexfg_framework.shape.evaluate import completion_metrics
+    from dexfg_framework.shape.model import ShapeModel
+
+    out = Path(args.out)
+    if out.suffix.lower() not in _MESH_SUFFIXES:
+        raise DexfgError(f"--out {out}: give a mesh file name ending in {', '.join(_MESH_SUFFIXES)}")
+    if out.is_dir():
+        raise DexfgError(f"--out {out}: is a folder; give a mesh file name")
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    cloud = read_cloud(args.points)
+    cat = registry("categories").category(args.category)
+    weights = cat.weights_path("shape_model")
+    if weights is None:
+        raise DexfgError(f"category {cat.name!r} has no shape model; train one with "
+                         f"`dexfg train shape --category {cat.name}`")
+    model = ShapeModel.load(weights)
+    # the fit works in the camera frame; a world-frame scan goes there and its result comes back
+    camera = camera_pose_of(cloud)
+    world = cloud.meta.get("frame") == "world"
+    if world and camera is None:
+        raise DexfgError(f"{cloud.path}: a world-frame cloud needs its camera pose (dexfg metadata camera_pose)")
+    to_cloud_frame = camera if world and camera is not None else np.eye(4)  # camera frame -> the cloud's
+    points = (cloud.points - to_cloud_frame[:3, 3]) @ to_cloud_frame[:3, :3]
+    cfg = CompletionConfig(seed=args.seed, **({"iterations": args.iterations} if args.iterations is not None else {}))
+    result = complete_shape(points, model, cat.instance(0).mesh, cfg)
+    mesh = result.mesh.copy()
+    mesh.apply_transform(to_cloud_frame)
+    with atomic_path(out, out.suffix) as tmp:
+        mesh.export(tmp)
+    summary = {"out": str(out), "frame": "world" if world else "camera", "category": cat.name,
+               "points": len(cloud.points), "iterations": cfg.iterations, "vertices": len(mesh.vertices),
+               "watertight": bool(mesh.is_watertight), "scale": result.scale,
+               "seconds": {k: round(v, 3) for k, v in result.seconds.items()},
+               "completion_seconds": round(result.seconds["total"], 3),
+               "loss_first": result.history[0] if result.history else None,
+               "loss_last": result.history[-1] if result.history else None}
+    truth = _ground_truth(cloud.meta, cat, world, camera)
+    if truth is not None:
+        summary.update({k: round(v, 5) for k, v in completion_metrics(mesh, truth[1]).items()})
+        summary["ground_truth"] = truth[0]
+    if args.render:
+        from dexfg_framework.shape.render import render_completion
+
+        render_completion(cloud.points, mesh, None if truth is None else truth[1], args.render,
+                          camera=to_cloud_frame[:3, 3], title=f"{cat.name}: completion" + (f" of {truth[0]}, IoU {summary['iou']:.2f}"
+                                                             if truth is not None else ""))
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        extra = f", IoU {summary['iou']:.3f}, NCD {summary['ncd']:.4f} against {truth[0]}" if truth else ""
+        print(f"{out}: completed {cat.name} from {len(cloud.points)} points in "
+              f"{summary['completion_seconds']:.1f} s{extra}")
+    return 0
+
+
+def _ground_truth(meta: dict, cat, world: bool, camera):
+    """(instance name, its mesh in the cloud's frame) when the cloud's metadata names an instance of
+    this category, else None."""
+    import numpy as np
+
+    name = meta.get("instance")
+    if meta.get("category") != cat.name or not isinstance(name, str) or name not in cat.instance_names:
+        return None
+    mesh = cat.instance(name).mesh.copy()
+    if not world:
+        if camera is None:
+            return None
+        mesh.apply_transform(np.linalg.inv(camera))
+    return name, mesh

@@ -43,6 +43,8 @@ class CloudFile:
 def write_cloud(path: str | Path, points: np.ndarray, meta: dict[str, Any] | None = None) -> Path:
     """Write (N, 3) ``points`` as binary little-endian PLY, ``meta`` (JSON-able) in the header; atomic."""
     pts = np.ascontiguousarray(points, dtype="<f4")
+    if pts.ndim != 2 or pts.shape[1] != 3:
+        raise ValueError(f"write_cloud: points must be (N, 3), got {pts.shape}")
     header = ["ply", "format binary_little_endian 1.0"]
     if meta:
         header.append(_META_PREFIX + json.dumps(meta, separators=(",", ":")))

@@ -1,4 +1,5 @@
-"""Correspondence evaluation by keypoint transfer (the paper's PCK), with a bounding-box baseline.
+"""Correspondence evaluation by keypoint transfer (the paper's PCK), with a bounding-box baseline;
+and the shape-completion metrics (voxel IoU, normalised chamfer distance).
 
 Every named keypoint of the template instance is carried to each held-out test instance and
 compared with that instance's own keypoint (known exactly from the generator's parameters).
@@ -16,6 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from scipy.spatial import cKDTree
 import torch
+import trimesh
 
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.shape.infer import trained_config
@@ -94,3 +96,29 @@ def evaluate_keypoints(category: Category, corr, instances: list[int] | None = N
             "registration_baseline": {**pck_table(r, d), "n_keypoints": int(r.size)},
             "per_keypoint": {k: round(float(v), 4) for k, v in zip(names, rel.mean(0))},
             "per_instance": per_instance}
+
+
+def completion_metrics(predicted: trimesh.Trimesh, truth: trimesh.Trimesh, resolution: int = 40, samples: int = 10_000, seed: int = 0) -> dict[str, float]:
+    """The paper's shape-completion metrics of a ``predicted`` mesh against the ``truth`` (trimesh
+    meshes in the same frame, metres).
+
+    ``iou``: voxel intersection over union on a ``resolution``^3 lattice of cubic cells over both
+    meshes' bounding box (a cell is occupied when its centre is inside; Varley et al. and Lundell
+    et al. voxelise at 32^3-40^3). ``ncd``: the chamfer distance (the mean distance from ``samples``
+    surface samples of each mesh to the other mesh's surface, the two directions summed) divided by
+    the diagonal of the truth's bounding box. Distances go to the surface, not to the other mesh's
+    samples, so two copies of one mesh score 0 whatever the sample count.
+    """
+    lo = np.minimum(predicted.bounds[0], truth.bounds[0])
+    hi = np.maximum(predicted.bounds[1], truth.bounds[1])
+    cell = float((hi - lo).max()) / resolution
+    axes = [np.arange(lo[i] + cell / 2, hi[i], cell) for i in range(3)]
+    centres = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
+    a, b = truth.contains(centres), predicted.contains(centres)
+    union = int((a | b).sum())
+    pa, _ = trimesh.sample.sample_surface(truth, samples, seed=seed)
+    pb, _ = trimesh.sample.sample_surface(predicted, samples, seed=seed + 1)
+    chamfer = float(trimesh.proximity.closest_point(predicted, pa)[1].mean()
+                    + trimesh.proximity.closest_point(truth, pb)[1].mean())
+    return {"iou": (int((a & b).sum()) / union) if union else 0.0,
+            "ncd": chamfer / float(np.linalg.norm(truth.extents))}
