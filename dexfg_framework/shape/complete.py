@@ -68,6 +68,7 @@ class CompletionConfig:
     observed_batch: int = 1024  # observed points per step (all when fewer)
     normal_neighbours: int = 32  # a wide neighbourhood: depth noise makes small ones' normals noisy
     icp_starts: int = 48  # rotations tried by the ICP initialisation
+    icp_points: int = 1500  # observed points the ICP fits (a seeded subset of larger clouds)
     icp_iterations: int = 25
     icp_keep: float = 0.9  # fraction of the closest pairs each ICP step fits (trims outliers)
     hypotheses: int = 3  # ICP results given a short fit each; the best one is optimised in full
@@ -126,6 +127,8 @@ def icp_hypotheses(observed: np.ndarray, template: trimesh.Trimesh, cfg: Complet
     tree = cKDTree(samples)
     obs_tree = cKDTree(observed)
     dirs = _view_rays(observed, cfg.rays, cfg.ray_padding)
+    if len(observed) > cfg.icp_points:  # an even subset is as good for the fit, and much cheaper
+        observed = observed[np.random.default_rng(cfg.seed).choice(len(observed), cfg.icp_points, replace=False)]
     c_obs, c_tpl = observed.mean(0), samples.mean(0)
     results = []
     for R0 in _start_rotations(cfg.icp_starts, cfg.seed):
@@ -386,8 +389,9 @@ def complete_shape(points: np.ndarray, model: ShapeModel, template: trimesh.Trim
     scale = model.scale
     hypotheses = icp_hypotheses(points, template, cfg)
     seconds["icp"] = time.perf_counter() - start
-    observed = torch.as_tensor(points / scale, dtype=dtype)
-    normals = torch.as_tensor(estimate_normals(points, cfg.normal_neighbours), dtype=dtype)
+    device = model.codes.device  # the fit runs where the model is (CPU or CUDA)
+    observed = torch.as_tensor(points / scale, dtype=dtype, device=device)
+    normals = torch.as_tensor(estimate_normals(points, cfg.normal_neighbours), dtype=dtype, device=device)
     objective = _Objective(observed, normals, model.codes.detach(), cfg)
     mean_code = model.codes.detach().mean(0)
     best = None

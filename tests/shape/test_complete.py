@@ -127,3 +127,18 @@ def test_complete_command_refuses_a_bad_out_and_a_missing_file(tmp_path):
     r = run_dexfg(["complete", "--points", str(tmp_path / "none.ply"), "--category", CATEGORY,
                    "--out", str(tmp_path / "m.txt")])
     assert r.returncode == 2 and "ending in .ply" in r.stderr
+
+
+@pytest.mark.skipif(not __import__("torch").cuda.is_available(), reason="no CUDA device")
+@pytest.mark.cuda
+def test_completion_on_cuda_matches_the_cpu(category):
+    cat, model = category
+    obj = cat.instance(0)
+    scan = scan_view(obj.mesh, 1, 0)
+    cfg = replace(QUICK, iterations=30, hypothesis_iterations=10)
+    cpu = complete_shape(scan.points, model, obj.mesh, cfg)
+    gpu = complete_shape(scan.points, ShapeModel.load(cat.weights_path("shape_model")).to("cuda"), obj.mesh, cfg)
+    truth = obj.mesh.copy()
+    truth.apply_transform(np.linalg.inv(scan.camera_pose))
+    assert gpu.code.device.type == "cuda"
+    assert abs(completion_metrics(gpu.mesh, truth)["iou"] - completion_metrics(cpu.mesh, truth)["iou"]) < 0.1
