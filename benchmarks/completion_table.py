@@ -15,7 +15,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-import torch
 
 from dexfg_framework.atomic import atomic_write
 from dexfg_framework.objects.scan import scan_view
@@ -72,8 +71,7 @@ def main() -> None:
         f"Each test instance completed from one noisy scan (view 0, seed 0, default sensor noise), "
         f"{args.iterations} iterations; IoU on a 40^3 lattice over both meshes, NCD point-to-surface. "
         f"Completion time per object: median {statistics.median(seconds):.1f} s, "
-        f"{time.time() - start:.0f} s for the table. {environment_line()}, torch "
-        f"{torch.__version__}.\n")
+        f"{time.time() - start:.0f} s for the table (one run each). {environment_line()}.\n")
     atomic_write(args.out, text)
     print(text)
 

@@ -73,7 +73,8 @@ class CompletionConfig:
     icp_keep: float = 0.9  # fraction of the closest pairs each ICP step fits (trims outliers)
     hypotheses: int = 3  # ICP results given a short fit each; the best one is optimised in full
     hypothesis_iterations: int = 40
-    grid: int = 64  # marching cubes resolution over the normalised cube
+    grid: int = 64  # the coarse lattice over the normalised cube that finds the shape before meshing
+    mesh_cells: int = 256  # cubic cells along the longest side of the lattice the mesh is made on
     seed: int = 0
 
 
@@ -89,7 +90,7 @@ class Completion:
     scale: float
     history: list[float] = field(default_factory=list)
     seconds: dict[str, float] = field(default_factory=dict)
-    icp_residual: float = 0.0
+    icp_score: float = 0.0  # the chosen ICP start's view score (m^2; see icp_hypotheses)
 
 
 def estimate_normals(points: np.ndarray, k: int = 16) -> np.ndarray:
@@ -395,44 +396,51 @@ def complete_shape(points: np.ndarray, model: ShapeModel, template: trimesh.Trim
     objective = _Objective(observed, normals, model.codes.detach(), cfg)
     mean_code = model.codes.detach().mean(0)
     best = None
-    for residual, pose in hypotheses:  # a short fit each; the lowest loss goes on
+    short = min(cfg.hypothesis_iterations, cfg.iterations)
+    for score, pose in hypotheses:  # a short fit each; the lowest loss goes on
         shape = _PlacedShape(model, mean_code, pose)
-        history = _fit(shape, objective, cfg.hypothesis_iterations, cfg)
-        if best is None or history[-1] < best[0]:
-            best = (history[-1], shape, history, residual)
+        history = _fit(shape, objective, short, cfg)
+        loss = history[-1] if history else score  # no fit asked for: the best ICP start stands
+        if best is None or loss < best[0]:
+            best = (loss, shape, history, score)
     assert best is not None
-    _, shape, history, residual = best
-    history = history + _fit(shape, objective, max(0, cfg.iterations - cfg.hypothesis_iterations), cfg)
+    _, shape, history, score = best
+    history = history + _fit(shape, objective, cfg.iterations - short, cfg)
     seconds["optimisation"] = time.perf_counter() - start - seconds["icp"]
     t_mesh = time.perf_counter()
-    mesh = canonical_mesh(model, shape.code.detach(), cfg.grid)
+    mesh = canonical_mesh(model, shape.code.detach(), cfg.grid, cfg.mesh_cells)
     pose = shape.pose_matrix()
     mesh.apply_transform(pose)
     seconds["mesh"] = time.perf_counter() - t_mesh
     seconds["total"] = time.perf_counter() - start
     return Completion(mesh, shape.code.detach().clone(), pose, float(shape.log_scale.detach().exp()), history, seconds,
-                      residual)
+                      score)
 
 
-def canonical_mesh(model: ShapeModel, code: torch.Tensor, grid: int = 64, chunk: int = 65536) -> trimesh.Trimesh:
-    """The zero level set of ``SDF(. | code)`` by marching cubes on a ``grid``^3 lattice over the
-    model's normalised cube, in the canonical frame (metres): the largest watertight piece."""
+def canonical_mesh(model: ShapeModel, code: torch.Tensor, grid: int = 64, fine_cells: int = 256,
+                   max_points: int = 400_000) -> trimesh.Trimesh:
+    """The zero level set of ``SDF(. | code)`` in the canonical frame (metres): the largest watertight
+    piece of a marching-cubes mesh.
+
+    A ``grid``^3 pass over the model's normalised cube finds where the shape is; the mesh comes from a
+    second lattice of cubic cells over that box only, ``fine_cells`` along its longest side (fewer
+    when that would exceed ``max_points`` samples), so a knife's 2 mm blade is not lost between the
+    5 mm cells a lattice over the whole cube would have."""
     from skimage.measure import marching_cubes  # lazy: scikit-image, only when a mesh is extracted
 
     g = np.linspace(-1.0, 1.0, grid)
-    pts = np.stack(np.meshgrid(g, g, g, indexing="ij"), -1).reshape(-1, 3)
-    values = []
-    with torch.no_grad():
-        for i in range(0, len(pts), chunk):
-            x = torch.as_tensor(pts[i:i + chunk], dtype=code.dtype, device=code.device)
-            values.append(model.sdf_normalised(x, code.expand(len(x), -1)).cpu().double().numpy())
-    vol = np.concatenate(values).reshape(grid, grid, grid)
-    vol = np.pad(vol, 1, constant_values=1.0)  # closed at the cube's faces: a watertight surface
-    if vol.min() >= 0:
-        raise DexfgError("the fitted shape has no inside (its signed distance is positive everywhere)")
+    coarse = _sdf_lattice(model, code, (g, g, g))
     step = g[1] - g[0]
-    verts, faces, _, _ = marching_cubes(vol, level=0.0, spacing=(step, step, step))
-    verts = (verts - step + (-1.0)) * model.scale
+    near = np.argwhere(coarse < 1.5 * step)  # cells the surface may pass through
+    if len(near) == 0 or coarse.min() >= 0:
+        raise DexfgError("the fitted shape has no inside (its signed distance is positive everywhere)")
+    lo = np.maximum(g[near.min(0)] - 2 * step, -1.0)
+    hi = np.minimum(g[near.max(0)] + 2 * step, 1.0)
+    cell = max(float((hi - lo).max()) / fine_cells, float(np.prod(hi - lo) / max_points) ** (1 / 3))
+    axes = tuple(np.arange(lo[i], hi[i] + cell / 2, cell) for i in range(3))
+    vol = np.pad(_sdf_lattice(model, code, axes), 1, constant_values=1.0)  # closed: a watertight surface
+    verts, faces, _, _ = marching_cubes(vol, level=0.0, spacing=(cell, cell, cell))
+    verts = (verts - cell + lo) * model.scale
     mesh = trimesh.Trimesh(verts, faces, process=True)
     parts = mesh.split(only_watertight=True)
     if len(parts):
@@ -440,3 +448,15 @@ def canonical_mesh(model: ShapeModel, code: torch.Tensor, grid: int = 64, chunk:
     if mesh.volume < 0:  # faces wound inwards: turn them out
         mesh.invert()
     return mesh
+
+
+def _sdf_lattice(model: ShapeModel, code: torch.Tensor, axes: tuple[np.ndarray, ...], chunk: int = 65536
+                 ) -> np.ndarray:
+    """The normalised SDF on the lattice ``axes`` (three 1-D arrays of normalised coordinates)."""
+    pts = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
+    values = []
+    with torch.no_grad():
+        for i in range(0, len(pts), chunk):
+            x = torch.as_tensor(pts[i:i + chunk], dtype=code.dtype, device=code.device)
+            values.append(model.sdf_normalised(x, code.expand(len(x), -1)).cpu().double().numpy())
+    return np.concatenate(values).reshape(tuple(len(a) for a in axes))

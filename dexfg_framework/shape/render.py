@@ -41,6 +41,6 @@ def render_completion(points: np.ndarray, completed: trimesh.Trimesh, truth: tri
         both = np.concatenate([np.tile(_COMPLETION, (len(tris), 1)), np.tile(_TRUTH, (len(t_tris), 1))])
         panel(fig, 2, 3, "truth (orange) and completion (blue)", 10.0, azim + 90, all_tris, both, centre, half,
               alpha=0.45)
-    fig.suptitle(title, fontsize=10)
-    fig.subplots_adjust(left=0, right=1, top=0.88, bottom=0.02, wspace=0)
+    fig.suptitle(title, fontsize=10, y=0.99)
+    fig.subplots_adjust(left=0, right=1, top=0.84, bottom=0.02, wspace=0)
     return save_figure(fig, out, dpi=100)

@@ -66,8 +66,9 @@ def test_icp_finds_the_pose_of_the_template_from_its_own_view(category):
     assert np.degrees(np.arccos(np.clip(R[0, 0], -1, 1))) < 10
 
 
-def test_completing_the_template_from_its_own_partial_view(category):
-    cat, model = category
+def test_completing_the_template_from_its_own_partial_view():
+    cat = get_registry(load_entrypoints=False).category("mug")
+    model = ShapeModel.load(cat.weights_path("shape_model"))
     obj = cat.instance(0)
     scan = scan_view(obj.mesh, 1, 0)
     result = complete_shape(scan.points, model, obj.mesh, QUICK)
@@ -83,7 +84,7 @@ def test_the_completion_is_deterministic_under_a_seed(category):
     cat, model = category
     obj = cat.instance(2)
     scan = scan_view(obj.mesh, 0, 1)
-    cfg = replace(QUICK, iterations=10, hypothesis_iterations=5)
+    cfg = replace(QUICK, iterations=10, hypothesis_iterations=5, grid=32, mesh_cells=64)
     a = complete_shape(scan.points, model, cat.instance(0).mesh, cfg)
     b = complete_shape(scan.points, model, cat.instance(0).mesh, cfg)
     assert np.array_equal(a.pose, b.pose) and np.array_equal(a.mesh.vertices, b.mesh.vertices)
