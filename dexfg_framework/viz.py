@@ -15,6 +15,13 @@ def to_plot(p: np.ndarray) -> np.ndarray:
     return np.stack([p[..., 0], -p[..., 2], p[..., 1]], -1)
 
 
+def view_angles(direction: np.ndarray) -> tuple[float, float]:
+    """Elevation and azimuth (degrees, matplotlib's ``view_init``) of a camera placed along
+    ``direction`` (3,) from the scene."""
+    d = direction / max(float(np.linalg.norm(direction)), 1e-9)
+    return float(np.degrees(np.arcsin(np.clip(d[2], -1, 1)))), float(np.degrees(np.arctan2(d[1], d[0])))
+
+
 def shade(tris: np.ndarray, cols: np.ndarray, light: np.ndarray) -> np.ndarray:
     """Two-sided Lambert shading of (F, 3, 3) triangles with (F, 3) colours."""
     n = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])

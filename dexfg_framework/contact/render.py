@@ -13,7 +13,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from dexfg_framework import canonical
-from dexfg_framework.viz import bounds, mesh_triangles, panel, save_figure
+from dexfg_framework.viz import bounds, mesh_triangles, panel, save_figure, view_angles
 
 if TYPE_CHECKING:
     from dexfg_framework.contact.extract import ContactMaps
@@ -22,12 +22,6 @@ if TYPE_CHECKING:
 
 _OBJECT = (0.80, 0.80, 0.82)
 _UNLABELLED = (0.85, 0.85, 0.85)
-
-
-def _camera(direction: np.ndarray) -> tuple[float, float]:
-    """Elevation and azimuth (degrees) of a camera placed along ``direction`` from the scene."""
-    d = direction / max(np.linalg.norm(direction), 1e-9)
-    return float(np.degrees(np.arcsin(np.clip(d[2], -1, 1)))), float(np.degrees(np.arctan2(d[1], d[0])))
 
 
 def _fibonacci_directions(n: int) -> np.ndarray:
@@ -45,7 +39,7 @@ def _contact_camera(maps) -> tuple[float, float]:
     weight = maps.object_contact if maps.object_in_contact.any() else np.ones(len(maps.object_points))
     dirs = _fibonacci_directions(64)
     score = (weight[:, None] * np.clip(maps.object_normals @ dirs.T, 0, None)).sum(0)
-    return _camera(dirs[int(np.argmax(score))] + np.array([0.0, 0.0, 0.2]))
+    return view_angles(dirs[int(np.argmax(score))] + np.array([0.0, 0.0, 0.2]))
 
 
 def _hand_faces(hand):

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import trimesh
 
-from dexfg_framework.viz import bounds, mesh_triangles, panel, save_figure
+from dexfg_framework.viz import bounds, mesh_triangles, panel, save_figure, view_angles
 
 if TYPE_CHECKING:
     from dexfg_framework.objects.mesh import ObjectMesh
@@ -81,9 +81,7 @@ def render_scan(obj: ObjectMesh, scan: PartialScan, out: str | Path, title: str 
     ax.set_axis_off()
     tris, cols = _object_triangles(obj)
     centre, half = bounds(tris, 1.05)
-    eye = scan.camera_pose[:3, 3] - centre
-    azim = float(np.degrees(np.arctan2(eye[1], eye[0])))
-    elev = float(np.degrees(np.arcsin(eye[2] / np.linalg.norm(eye))))
+    elev, azim = view_angles(scan.camera_pose[:3, 3] - centre)
     pts = scan.in_object_frame()
     # from the camera the cloud covers the object; from the side it is a shell on the camera's side
     for k, (label, e, a) in enumerate([("from the camera", elev, azim),

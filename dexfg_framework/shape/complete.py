@@ -40,7 +40,7 @@ from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
 from dexfg_framework.errors import DexfgError
-from dexfg_framework.geometry.transforms import axis_angle_to_matrix
+from dexfg_framework.geometry.transforms import axis_angle_to_matrix, rotation_angle
 from dexfg_framework.shape.model import ShapeModel
 
 
@@ -153,7 +153,8 @@ def icp_hypotheses(observed: np.ndarray, template: trimesh.Trimesh, cfg: Complet
     results.sort(key=lambda r: r[0])
     distinct: list[tuple[float, np.ndarray]] = []
     for score, T in results:
-        if all(_angle(T[:3, :3], U[:3, :3]) > math.radians(20) for _, U in distinct):
+        if all(float(rotation_angle(torch.as_tensor(T[:3, :3]), torch.as_tensor(U[:3, :3]), eps=0.0))
+               > math.radians(20) for _, U in distinct):
             distinct.append((score, T))
         if len(distinct) == cfg.hypotheses:
             break
@@ -184,19 +185,6 @@ def _point_to_plane_step(moved: np.ndarray, target: np.ndarray, normals: np.ndar
     x, *_ = np.linalg.lstsq(A.T @ A + 1e-9 * np.eye(6), A.T @ b, rcond=None)
     dR = Rotation.from_rotvec(x[:3]).as_matrix()
     return dR @ R, dR @ t + x[3:]
-
-
-def _kabsch(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The rotation R and translation t with R a + t closest to b (least squares)."""
-    ca, cb = a.mean(0), b.mean(0)
-    U, _, Vt = np.linalg.svd((a - ca).T @ (b - cb))
-    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(Vt.T @ U.T))])
-    R = Vt.T @ D @ U.T
-    return R, cb - R @ ca
-
-
-def _angle(A: np.ndarray, B: np.ndarray) -> float:
-    return float(np.arccos(np.clip((np.trace(A.T @ B) - 1) / 2, -1.0, 1.0)))
 
 
 class _PlacedShape(torch.nn.Module):
@@ -282,10 +270,6 @@ def _normals(shape: _PlacedShape, x: torch.Tensor, h: float = 1e-2) -> torch.Ten
     d = shape.sdf(pts).reshape(len(x), 4)
     g = d[:, 1:] - d[:, :1]
     return g / g.norm(dim=1, keepdim=True).clamp_min(1e-9)
-
-
-def _truncated_sq(d: torch.Tensor, cut: float) -> torch.Tensor:
-    return torch.clamp(d, max=cut) ** 2
 
 
 class _Objective:

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from dexfg_framework.viz import bounds, mesh_triangles, panel, save_figure
+from dexfg_framework.viz import bounds, mesh_triangles, panel, save_figure, view_angles
 
 _COMPLETION = (0.35, 0.6, 0.9)
 _TRUTH = (0.85, 0.6, 0.3)
@@ -30,9 +30,7 @@ def render_completion(points: np.ndarray, completed: trimesh.Trimesh, truth: tri
         t_tris = mesh_triangles(truth, edge=0.01)
         all_tris = np.concatenate([tris, t_tris])
     centre, half = bounds(all_tris, 1.05)
-    view = (np.zeros(3) if camera is None else np.asarray(camera, float)) - centre
-    azim = float(np.degrees(np.arctan2(view[1], view[0])))
-    elev = float(np.degrees(np.arcsin(np.clip(view[2] / max(np.linalg.norm(view), 1e-9), -1, 1))))
+    elev, azim = view_angles((np.zeros(3) if camera is None else np.asarray(camera, float)) - centre)
     fig = plt.figure(figsize=(3 * size, size + 0.4), dpi=100)
     ax = panel(fig, 0, 3, "cloud on the completion", elev, azim, tris, cols, centre, half, alpha=0.35)
     ax.scatter(*points.T, s=0.5, c="k", depthshade=False, zorder=5)

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 import trimesh
 
+from support import run_dexfg
 from dexfg_framework.cli.main import main
 from dexfg_framework.errors import DexfgError, SpecError
 from dexfg_framework.objects.cloud import read_cloud, write_cloud
@@ -150,11 +151,7 @@ def test_scan_command_writes_the_cloud_with_its_ground_truth(tmp_path, capsys):
     (["--out", "x.ply", "--instance", "mug_999"], "mug_999"),
     (["--out", "x.ply", "--view", "-2"], "below 0"),
 ])
-def test_scan_command_refuses_bad_arguments(tmp_path, capsys, monkeypatch, args, message):
-    monkeypatch.chdir(tmp_path)
-    try:
-        code = main(["scan", "--category", "mug", *args])
-    except SystemExit as e:  # argparse's usage errors
-        code = e.code
-    assert code == 2 and message in capsys.readouterr().err
+def test_scan_command_refuses_bad_arguments(tmp_path, args, message):
+    r = run_dexfg(["scan", "--category", "mug", *args], cwd=tmp_path)
+    assert r.returncode == 2 and message in r.stderr
     assert list(tmp_path.iterdir()) == []

@@ -6,6 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+import torch
 import trimesh
 
 from support import run_dexfg
@@ -130,7 +131,7 @@ def test_complete_command_refuses_a_bad_out_and_a_missing_file(tmp_path):
     assert r.returncode == 2 and "ending in .ply" in r.stderr
 
 
-@pytest.mark.skipif(not __import__("torch").cuda.is_available(), reason="no CUDA device")
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="no CUDA device")
 @pytest.mark.cuda
 def test_completion_on_cuda_matches_the_cpu(category):
     cat, model = category
