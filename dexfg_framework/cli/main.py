@@ -7,7 +7,7 @@ import sys
 
 def build_parser() -> argparse.ArgumentParser:
     from dexfg_framework import __version__
-    from dexfg_framework.cli import categories, contact, evaluate, hands, scan, shape, synth
+    from dexfg_framework.cli import categories, contact, evaluate, hands, nets, scan, shape, synth
     from dexfg_framework.versions import versions_line
 
     parser = argparse.ArgumentParser(prog="dexfg", description="DexFG: functional dexterous grasp synthesis")
@@ -17,9 +17,10 @@ def build_parser() -> argparse.ArgumentParser:
     categories.add_parser(sub)
     scan.add_parser(sub)
     contact.add_parser(sub)
-    shape.add_parser(sub)
+    train_sub = shape.add_parser(sub)
     synth.add_parser(sub)
     evaluate.add_parser(sub)
+    nets.add_parser(sub, train_sub)
     return parser
 
 

@@ -87,13 +87,12 @@ _MESH_SUFFIXES = (".ply", ".obj", ".stl", ".off")
 
 
 def cmd_complete(args) -> int:
-    import numpy as np
     import torch
 
     from dexfg_framework.atomic import atomic_path
     from dexfg_framework.cli.common import registry
     from dexfg_framework.errors import DexfgError
-    from dexfg_framework.objects.cloud import camera_pose_of, read_cloud
+    from dexfg_framework.objects.cloud import camera_frame_points, camera_pose_of, read_cloud
     from dexfg_framework.shape.complete import CompletionConfig, complete_shape
     from dexfg_framework.shape.evaluate import completion_metrics
     from dexfg_framework.shape.model import ShapeModel
@@ -115,10 +114,7 @@ def cmd_complete(args) -> int:
     # the fit works in the camera frame; a world-frame scan goes there and its result comes back
     camera = camera_pose_of(cloud)
     world = cloud.meta.get("frame") == "world"
-    if world and camera is None:
-        raise DexfgError(f"{cloud.path}: a world-frame cloud needs its camera pose (dexfg metadata camera_pose)")
-    to_cloud_frame = camera if world and camera is not None else np.eye(4)  # camera frame -> the cloud's
-    points = (cloud.points - to_cloud_frame[:3, 3]) @ to_cloud_frame[:3, :3]
+    points, to_cloud_frame = camera_frame_points(cloud)
     cfg = CompletionConfig(seed=args.seed, **({"iterations": args.iterations} if args.iterations is not None else {}))
     result = complete_shape(points, model, cat.instance(0).mesh, cfg)
     mesh = result.mesh.copy()

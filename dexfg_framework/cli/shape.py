@@ -8,7 +8,9 @@ import time
 from pathlib import Path
 
 
-def add_parser(sub) -> None:
+def add_parser(sub):
+    """Add ``train`` (with ``train shape``) and ``correspond``; returns ``train``'s subparsers (the
+    networks add theirs)."""
     from dexfg_framework.cli.common import int_at_least
 
     t = sub.add_parser("train", help="train models")
@@ -39,6 +41,7 @@ def add_parser(sub) -> None:
     e.add_argument("--weights", help="a shape model file instead of the category's")
     e.add_argument("--json", action="store_true")
     e.set_defaults(func=cmd_eval)
+    return ts
 
 
 def cmd_train_shape(args) -> int:

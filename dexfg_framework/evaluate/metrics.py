@@ -15,6 +15,7 @@ import json
 import os
 import time
 from dataclasses import asdict, dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -23,9 +24,11 @@ import torch
 from dexfg_framework.contact import quality
 from dexfg_framework.contact.author import pose_to_wrist
 from dexfg_framework.contact.extract import contact_value
+from dexfg_framework.errors import DexfgError
 from dexfg_framework.evaluate.penetration import hand_object_penetration, self_penetration
 from dexfg_framework.evaluate.protocol import SimProtocol, object_displacement, simulate_success
 from dexfg_framework.geometry.transforms import matrix_to_quaternion, quaternion_to_matrix, rotation_angle
+from dexfg_framework.objects.mesh import object_from_file
 from dexfg_framework.synth.pipeline import Synthesizer
 
 if TYPE_CHECKING:
@@ -105,12 +108,31 @@ class GraspEvaluator:
             self._targets[instance] = self.syn.target_for(self.syn.category.instance(instance))
         return self._targets[instance]
 
+    def target_of(self, record: dict):
+        """The target a record is scored on: its registered instance, or the object mesh the record
+        names (a completion written by ``dexfg plan``: its mesh file in the dataset folder and its
+        shape code, through which the demonstration's contact is diffused to it)."""
+        name = record["instance"]
+        if name in self.syn.category.instance_names:
+            return self.target(name)
+        spec = record.get("object") or {}
+        folder = record.get("_folder")
+        if not spec.get("mesh") or folder is None:
+            raise DexfgError(f"record {record['key']!r}: instance {name!r} is not in category "
+                             f"{self.syn.category.name!r} and the record names no object mesh")
+        if name not in self._targets:
+            obj = object_from_file(Path(folder) / spec["mesh"], self.syn.category.name, name=name)
+            if spec.get("shape_code") is not None:
+                self.syn.correspondence.remember_code(name, torch.tensor(spec["shape_code"], dtype=torch.float32))
+            self._targets[name] = self.syn.target_for(obj)
+        return self._targets[name]
+
     @torch.no_grad()
     def evaluate(self, record: dict) -> dict:
         """Every metric of one grasp record (see the module docstring)."""
         t0 = time.perf_counter()
         cfg, model = self.cfg, self.model
-        target = self.target(record["instance"])
+        target = self.target_of(record)
         obj = target.obj
         q, W, q_cmd, which = final_grasp(model, record)
         out = {"key": record["key"], "hand": record["hand"], "category": record["category"],
@@ -135,7 +157,9 @@ class GraspEvaluator:
             out["max_drift_cm"] = round(sr["max_drift_cm"], 3)
             out["object_displacement_cm"] = object_displacement(model, obj, q, W, cfg.protocol, q_cmd)
         tm = record.get("timing") or {}
-        if "grasps" in tm:  # the paper's time per grasp: sampling (mapping + planner) and refinement
+        if "sampling" in tm:  # DexFG-Net: sampler and RefineNet (the paper leaves completion out)
+            out["time_planning_s"] = tm["sampling"] / max(tm["grasps"], 1)
+        elif "grasps" in tm:  # the paper's time per grasp: sampling (mapping + planner) and refinement
             out["time_planning_s"] = (tm["mapping"] + tm["optimization"] + tm["refinement"]) / max(tm["grasps"], 1)
         out["time_grasp_s"] = tm.get("per_grasp")
         out["eval_seconds"] = round(time.perf_counter() - t0, 3)

@@ -84,7 +84,7 @@ def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | No
         for k, (_, _, records, cached) in enumerate(sets):
             for r in records:
                 if r["key"] not in cached:
-                    todo.append(dict(r, _dataset=k))
+                    todo.append(dict(r, _dataset=k, _folder=str(ds.folder)))
         files = []
         for folder, *_ in sets:
             f = (folder / EVAL_FILE).open("ab")
@@ -94,6 +94,7 @@ def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | No
         try:
             def done(res):
                 k = res.pop("_dataset")
+                res.pop("_folder", None)
                 res["eval_config_hash"] = h
                 f = files[k]
                 f.write((json.dumps(res, sort_keys=True) + "\n").encode())

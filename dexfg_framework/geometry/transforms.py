@@ -88,3 +88,19 @@ def axis_angle_to_matrix(r: torch.Tensor) -> torch.Tensor:
     s = (torch.sin(theta) / theta)[..., None]
     c = ((1 - torch.cos(theta)) / (theta2 + 1e-12))[..., None]
     return torch.eye(3, dtype=r.dtype, device=r.device) + s * K + c * K @ K
+
+
+def rotation_6d_to_matrix(r6: Tensor) -> Tensor:
+    """(..., 6) the first two columns of a rotation, unnormalised -> (..., 3, 3) by Gram-Schmidt
+    (Zhou et al. 2019's continuous rotation representation)."""
+    a, b = r6[..., :3], r6[..., 3:]
+    x = a / a.norm(dim=-1, keepdim=True).clamp_min(1e-8)
+    b = b - (x * b).sum(-1, keepdim=True) * x
+    y = b / b.norm(dim=-1, keepdim=True).clamp_min(1e-8)
+    z = torch.cross(x, y, dim=-1)
+    return torch.stack([x, y, z], -1)
+
+
+def matrix_to_rotation_6d(R: Tensor) -> Tensor:
+    """(..., 3, 3) -> (..., 6) its first two columns."""
+    return torch.cat([R[..., :, 0], R[..., :, 1]], -1)

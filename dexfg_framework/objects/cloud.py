@@ -179,3 +179,15 @@ def camera_pose_of(cloud: CloudFile) -> np.ndarray | None:
     if T.shape != (4, 4) or not np.isfinite(T).all() or not math.isclose(float(T[3, 3]), 1.0):
         raise SpecError(f"{cloud.path}: dexfg metadata camera_pose is not a 4 x 4 pose")
     return T
+
+
+def camera_frame_points(cloud: CloudFile) -> tuple[np.ndarray, np.ndarray]:
+    """(N, 3) the cloud's points in its camera frame (camera at the origin looking along +z) and the
+    (4, 4) pose camera frame -> the cloud's own frame (identity for a camera-frame cloud; a
+    world-frame cloud needs its ``camera_pose`` metadata)."""
+    camera = camera_pose_of(cloud)
+    if cloud.meta.get("frame") != "world":
+        return cloud.points, np.eye(4)
+    if camera is None:
+        raise SpecError(f"{cloud.path}: a world-frame cloud needs its camera pose (dexfg metadata camera_pose)")
+    return (cloud.points - camera[:3, 3]) @ camera[:3, :3], camera

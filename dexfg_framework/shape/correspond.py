@@ -56,6 +56,12 @@ class Correspondence:
         kw.setdefault("template", category.instance(0))
         return cls(ShapeModel.load(path), **kw)
 
+    def remember_code(self, name: str, code: torch.Tensor) -> None:
+        """Use ``code`` for the object called ``name`` (a shape whose code is already known, such as a
+        completion's) instead of inferring one."""
+        self._codes[name] = code.detach()
+        self._surface.pop(name, None)
+
     def code(self, obj: ObjectMesh) -> torch.Tensor:
         """(latent,) the code of an ObjectMesh: its training code, or one inferred from its SDF."""
         if obj.name in self._codes:

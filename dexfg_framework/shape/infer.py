@@ -36,19 +36,20 @@ def infer_code(model: ShapeModel, points_n: torch.Tensor, sdf_n: torch.Tensor, s
     for p in model.parameters():
         p.requires_grad_(False)
     try:
-        for _ in range(steps):
-            idx = torch.randint(0, points_n.shape[0], (min(batch, points_n.shape[0]),), generator=gen)
-            x = points_n[idx]
-            c = code.expand(x.shape[0], -1)
-            u = model.warp(x, c)
-            pred = model.template(u)
-            loss = (clamp(pred, delta) - clamp(sdf_n[idx], delta)).abs().mean() + w_code * code.pow(2).sum()
-            if prior_n is not None:
-                near = sdf_n[idx].abs() < delta
-                loss = loss + w_warp * (u[near] - prior_n[idx][near]).pow(2).sum(-1).mean()
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
+        with torch.enable_grad():  # callers may be under no_grad (an evaluation building its targets)
+            for _ in range(steps):
+                idx = torch.randint(0, points_n.shape[0], (min(batch, points_n.shape[0]),), generator=gen)
+                x = points_n[idx]
+                c = code.expand(x.shape[0], -1)
+                u = model.warp(x, c)
+                pred = model.template(u)
+                loss = (clamp(pred, delta) - clamp(sdf_n[idx], delta)).abs().mean() + w_code * code.pow(2).sum()
+                if prior_n is not None:
+                    near = sdf_n[idx].abs() < delta
+                    loss = loss + w_warp * (u[near] - prior_n[idx][near]).pow(2).sum(-1).mean()
+                opt.zero_grad()
+                loss.backward()
+                opt.step()
     finally:
         for p in model.parameters():
             p.requires_grad_(True)
