@@ -46,6 +46,8 @@ def add_parser(sub, train_sub) -> None:
     p.add_argument("--sampler", help="sampler weights (default: the installed one for the hand and category)")
     p.add_argument("--refiner", help="RefineNet weights (default: the installed one)")
     p.add_argument("--refine-steps", type=int_at_least(0), default=None, help="RefineNet steps K (default 3)")
+    p.add_argument("--no-sim-refine", action="store_true",
+                   help="skip the MuJoCo attempt of each grasp on the completed object (synthesis's step 6)")
     p.add_argument("--iterations", type=int_at_least(0), default=None, help="shape completion steps (default 300)")
     p.add_argument("--seed", type=int_at_least(0), default=0)
     p.add_argument("--threads", type=int_at_least(1), default=None)
@@ -126,7 +128,8 @@ def cmd_plan(args) -> int:
     from dexfg_framework.synth.dataset import WriterLock, check_output_folder
 
     config = {"planner": "dexfg-net", "grasps": args.grasps, "seed": args.seed, "candidates": args.candidates,
-              "refine_steps": args.refine_steps, "iterations": args.iterations}
+              "refine_steps": args.refine_steps, "iterations": args.iterations, "sim_refine": not args.no_sim_refine,
+              "refine": not args.no_sim_refine}
     check_output_folder(args.out, {"category": args.category})
     lock = WriterLock(args.out).acquire()
     try:

@@ -42,6 +42,8 @@ def method_label(manifest: dict) -> str:
         label += " -" + ",".join(off)
     if cfg.get("init", "mapping") != "mapping":
         label += f" init={cfg['init']}"
+    if cfg.get("planner") == "dexfg-net" and cfg.get("refine_steps") == 0:
+        label += " (no RefineNet)"
     if not cfg.get("refine", True):
         label += " (no refine)"
     return label

@@ -42,6 +42,7 @@ from dexfg_framework.shape.complete import Completion, CompletionConfig, complet
 from dexfg_framework.shape.correspond import diffuse_contact
 from dexfg_framework.shape.evaluate import completion_metrics
 from dexfg_framework.shape.model import ShapeModel
+from dexfg_framework.sim.refine import RefineConfig as SimRefineConfig, RefineResult, refine_grasp
 from dexfg_framework.synth.dataset import GraspDataset
 from dexfg_framework.synth.pipeline import Synthesizer
 
@@ -64,6 +65,7 @@ class PlanConfig:
     temperature: float = 1.0  # of z ~ N(0, t^2 I)
     contact_distance: float = 0.005  # m: what counts as touching, for the ranking
     max_depth: float = 0.01  # m: grasps deeper in the object than this rank after all others
+    sim_refine: bool = True  # then the grasp attempted in MuJoCo on the (completed) object, as synthesis's step 6
     seed: int = 0
 
 
@@ -77,6 +79,7 @@ class PlannedGrasp:
     depth: float  # m, deepest hand sample inside the object
     sampled_q: Tensor  # the sampler's grasp before refinement
     sampled_wrist: Tensor
+    sim: RefineResult | None = None  # the MuJoCo refinement (the servo command stays q)
 
 
 class NetPlanner:
@@ -119,6 +122,11 @@ class NetPlanner:
         seconds["target"] = time.perf_counter() - t0
         grasps, sampling = self.plan_target(target, features, cfg)
         seconds["sampling"] = sampling
+        if cfg.sim_refine:
+            t1 = time.perf_counter()
+            for g in grasps:
+                g.sim = refine_grasp(self.model, target.obj, g.q.double(), g.wrist.double(), SimRefineConfig())
+            seconds["sim_refine"] = time.perf_counter() - t1
         return grasps, target, seconds
 
     @torch.no_grad()
@@ -195,7 +203,7 @@ def ground_truth_of(cloud: CloudFile, category) -> tuple[str, int, np.ndarray] |
 class CloudPlan:
     """Everything :func:`plan_cloud` computed before writing."""
 
-    completion: Completion
+    completion: Completion | None  # None: planned on a known mesh
     to_cloud: np.ndarray  # (4, 4) camera frame -> the cloud's frame
     obj: ObjectMesh  # the completed object (category frame, its size)
     target: GraspTarget
@@ -203,17 +211,24 @@ class CloudPlan:
     seconds: dict[str, float]
 
 
-def plan_on_cloud(planner: NetPlanner, cloud: CloudFile, config: dict) -> CloudPlan:
-    """Complete ``cloud`` with the category's shape model and plan grasps on the completion."""
-    cat = planner.category
+def complete_cloud(cloud: CloudFile, category, config: dict) -> tuple[Completion, np.ndarray]:
+    """The shape completion of ``cloud`` (``config``: seed, iterations) and the (4, 4) pose camera
+    frame -> the cloud's frame."""
     points, to_cloud = camera_frame_points(cloud)
-    shape_model = ShapeModel.load(cat.weights_path("shape_model"))
-    ccfg = CompletionConfig(seed=config["seed"], **({"iterations": config["iterations"]}
-                                                      if config.get("iterations") is not None else {}))
-    completion = complete_shape(points, shape_model, cat.instance(0).mesh, ccfg)
+    shape_model = ShapeModel.load(category.weights_path("shape_model"))
+    ccfg = CompletionConfig(seed=config.get("seed", 0), **({"iterations": config["iterations"]}
+                                                            if config.get("iterations") is not None else {}))
+    return complete_shape(points, shape_model, category.instance(0).mesh, ccfg), to_cloud
+
+
+def plan_on_cloud(planner: NetPlanner, cloud: CloudFile, config: dict,
+                  completed: tuple[Completion, np.ndarray] | None = None) -> CloudPlan:
+    """Complete ``cloud`` with the category's shape model (or take ``completed``, from
+    :func:`complete_cloud`, to plan several hands on one completion) and plan grasps on it."""
+    completion, to_cloud = completed or complete_cloud(cloud, planner.category, config)
     canonical = completion.mesh.copy().apply_transform(np.linalg.inv(completion.pose))
     obj, maps = planner.completed_object(completion, canonical)
-    pcfg = PlanConfig(grasps=config["grasps"], seed=config["seed"],
+    pcfg = PlanConfig(grasps=config["grasps"], seed=config["seed"], sim_refine=config.get("sim_refine", True),
                       **({"candidates": config["candidates"]} if config.get("candidates") else {}),
                       **({"iterations": config["refine_steps"]} if config.get("refine_steps") is not None else {}))
     grasps, target, seconds = planner.plan_object(obj, maps, pcfg)
@@ -225,7 +240,7 @@ def _record(planner: NetPlanner, plan: CloudPlan, k: int, g: PlannedGrasp, truth
     model, syn = planner.model, planner.syn
 
     def placed(W: Tensor) -> Tensor:
-        return carry_grasp(W.double(), to_truth, syn.scale) if truth else W.double()
+        return carry_grasp(W.double(), to_truth, syn.scale) if to_truth is not None else W.double()
 
     W0 = syn.demo_wrist.clone().double()
     W0[:, :3, 3] *= syn.scale
@@ -233,6 +248,12 @@ def _record(planner: NetPlanner, plan: CloudPlan, k: int, g: PlannedGrasp, truth
     sq, sfq = _joints(model, g.sampled_q)
     name = truth[0] if truth else plan.obj.name
     c = plan.completion
+    if c is None:
+        obj_info: dict = {"source": "instance", "evaluated_on": name}
+    else:
+        obj_info = {"mesh": mesh_rel, "source": "completion", "shape_code": [round(float(x), 6) for x in c.code],
+                    "scale": c.scale, "evaluated_on": name,
+                    "pose_in_cloud": (plan.to_cloud @ similarity_to_rigid(c.pose, c.scale)).round(6).tolist()}
     return {"key": f"{name}#{k}", "hand": model.name, "hand_spec_hash": model.description.spec_hash(),
             "category": planner.category.name, "instance": name, "instance_index": truth[1] if truth else -1,
             "scale": syn.scale, "demo": syn.demo.path.name, "finger_map": syn.finger_map, "planner": "dexfg-net",
@@ -240,33 +261,67 @@ def _record(planner: NetPlanner, plan: CloudPlan, k: int, g: PlannedGrasp, truth
             "planner_info": {"precision": round(g.precision, 4), "recall": round(g.recall, 4),
                              "depth_mm": round(g.depth * 1000, 3)},
             "demo_wrist": _pose_dict(placed(W0)),
-            "optimized": {"q": aq, "q_full": fq, "wrist": _pose_dict(placed(g.wrist))}, "refined": None,
+            "optimized": {"q": aq, "q_full": fq, "wrist": _pose_dict(placed(g.wrist))}, "refined": _sim(model, g, placed),
             "sampled": {"q": sq, "q_full": sfq, "wrist": _pose_dict(placed(g.sampled_wrist))},
-            "object": {"mesh": mesh_rel, "source": "completion", "shape_code": [round(float(x), 6) for x in c.code],
-                       "scale": c.scale, "evaluated_on": name,
-                       "pose_in_cloud": (plan.to_cloud @ similarity_to_rigid(c.pose, c.scale)).round(6).tolist()},
-            "timing": {"completion": round(c.seconds["total"], 3), "target": round(plan.seconds["target"], 3),
-                       "sampling": round(plan.seconds["sampling"], 4), "grasps": len(plan.grasps),
+            "object": obj_info,
+            "timing": {"completion": round(c.seconds["total"], 3) if c else 0.0,
+                       "target": round(plan.seconds["target"], 3), "sampling": round(plan.seconds["sampling"], 4),
+                       "sim_refine": round(plan.seconds.get("sim_refine", 0.0), 3),
+                       "grasps": len(plan.grasps),
                        "per_grasp": round(plan.seconds["sampling"] / max(len(plan.grasps), 1), 5)}}
 
 
-def plan_cloud(planner: NetPlanner, cloud: CloudFile, out, lock, config: dict, render: bool = False) -> dict:
-    """Complete ``cloud``, plan grasps on the completion and write them as a dataset in ``out``
-    (``lock``: its held WriterLock, abandoned if planning fails: nothing is left written); returns
-    the summary ``dexfg plan --json`` prints."""
+def _sim(model, g: PlannedGrasp, placed) -> dict | None:
+    """A record's ``refined`` field: the MuJoCo refinement of the planned grasp, if it was run."""
+    if g.sim is None:
+        return None
+    aq, fq = _joints(model, g.sim.q)
+    return {"q": aq, "q_full": fq, "wrist": _pose_dict(placed(g.sim.wrist)),
+            "penetration_before_mm": round(g.sim.penetration_before * 1000, 3),
+            "penetration_after_mm": round(g.sim.penetration_after * 1000, 3), "contacts": g.sim.contacts}
+
+
+def plan_instance(planner: NetPlanner, instance, out, config: dict) -> dict:
+    """Plan on a category instance's own mesh (the paper's Table VI setting: complete meshes) and
+    write the grasps as a dataset in ``out`` (new, or resumed with the same settings)."""
+    cat, model = planner.category, planner.model
+    obj = cat.instance(instance)
+    pcfg = PlanConfig(grasps=config["grasps"], seed=config["seed"], sim_refine=config.get("sim_refine", True))
+    grasps, target, seconds = planner.plan_object(obj, None, pcfg)
+    plan = CloudPlan(None, np.eye(4), obj, target, grasps, seconds)
+    manifest = {"framework_version": __version__, "hand": model.name, "hand_spec_hash": model.description.spec_hash(),
+                "category": cat.name, "config_hash": hashlib.sha256(json.dumps(config, sort_keys=True).encode()
+                                                                    ).hexdigest()[:16],
+                "config": config, "seed": config["seed"], "instances": [obj.name],
+                "sampler": str(planner.sampler.path), "refiner": str(planner.refiner.path)}
+    with GraspDataset.create_or_resume(out, manifest, {"hand": model.name, "category": cat.name, **config}) as ds:
+        for k, g in enumerate(grasps):
+            rec = _record(planner, plan, k, g, (obj.name, obj.index, np.eye(4)), None, "")
+            if rec["key"] not in ds:
+                ds.append(rec)
+    return {"sampling_seconds": seconds["sampling"], "grasps": [{"score": g.score} for g in grasps]}
+
+
+def plan_cloud(planner: NetPlanner, cloud: CloudFile, out, lock, config: dict, render: bool = False,
+               completed: tuple[Completion, np.ndarray] | None = None) -> dict:
+    """Complete ``cloud`` (or take ``completed``), plan grasps on the completion and write them as a
+    dataset in ``out`` (``lock``: its held WriterLock, abandoned if planning fails: nothing is left
+    written); returns the summary ``dexfg plan --json`` prints."""
     out = Path(out)
     cat, model = planner.category, planner.model
     try:
-        plan = plan_on_cloud(planner, cloud, config)
+        plan = plan_on_cloud(planner, cloud, config, completed)
     except BaseException:
         lock.abandon()
         raise
     c = plan.completion
+    assert c is not None
     truth = ground_truth_of(cloud, cat)
     summary: dict = {"out": str(out), "hand": model.name, "category": cat.name, "points": len(cloud.points),
                      "completion_seconds": round(c.seconds["total"], 3),
                      "target_seconds": round(plan.seconds["target"], 3),
-                     "sampling_seconds": round(plan.seconds["sampling"], 4), "scale": round(c.scale, 5)}
+                     "sampling_seconds": round(plan.seconds["sampling"], 4),
+                     "sim_refine_seconds": round(plan.seconds.get("sim_refine", 0.0), 3), "scale": round(c.scale, 5)}
     to_truth = None
     if truth is not None:
         placed = c.mesh.copy().apply_transform(truth[2])  # the completion in the instance's frame

@@ -72,10 +72,11 @@ class RefineTrainConfig:
     lr: float = 1e-3
     w_distance: float = 1.0
     w_synthesis: float = 1.0
-    # L_IP's weights (lambda6, hand_in_object) times this: RefineNet is there to take the hand out of
-    # the object; at 1 the contact terms keep the perturbed hand where it sank (toy set: penetration
-    # volume 8.0 -> 8.8 cm^3 at 1, 6.2 at 5, 2.3 at 10, with contact and anchor terms doubling at 10)
-    w_penetration: float = 10.0
+    # L_IP's weights (lambda6, hand_in_object) times this. Measured on a toy set (allegro, two mugs):
+    # at 1 the contact terms keep a perturbed hand where it sank; at 3 a palm pushed 1.2 cm in comes
+    # out (penetration volume 22.5 -> 8.4 cm^3) with its contact kept; at 10 grasps lose their grip
+    # (sampled-and-refined mugs: SR 3/6 without RefineNet, 0/6 with it at 10)
+    w_penetration: float = 3.0
     perturb_joints: float = 0.15  # rad
     perturb_translation: float = 0.01  # m
     perturb_rotation: float = 0.1  # rad

@@ -166,8 +166,10 @@ def test_refinenet_reduces_penetration_of_perturbed_grasps(toy):
     model, coder = toy.model, trainer.coder
     gen = torch.Generator().manual_seed(123)
     before, after = [], []
-    for obj in toy.objects:
-        q, W = perturb(model, obj.q, obj.wrist, gen, 0.15, 0.012, 0.1)
+    for obj in toy.objects:  # perturbed, and the palm pushed 1.2 cm towards the object's centre
+        q, W = perturb(model, obj.q, obj.wrist, gen, 0.15, 0.004, 0.1)
+        towards = torch.as_tensor(obj.target.obj.mesh.bounds.mean(0), dtype=W.dtype) - W[:, :3, 3]
+        W[:, :3, 3] += 0.012 * towards / towards.norm(dim=1, keepdim=True)
         with torch.no_grad():
             g = refine_steps(net, coder, trainer.features(obj), coder.encode(q, W),
                              torch.full((len(q),), obj.category_index), 3)[-1]
@@ -177,7 +179,7 @@ def test_refinenet_reduces_penetration_of_perturbed_grasps(toy):
                                                   0.002)["volume_cm3"])
             after.append(hand_object_penetration(model, q2[i:i + 1].double(), W2[i:i + 1].double(), obj.target.obj,
                                                  0.002)["volume_cm3"])
-    assert np.mean(before) > 3.0  # the perturbed hands are in the object
+    assert np.mean(before) > 10.0  # the perturbed hands are in the object
     assert np.mean(after) < 0.6 * np.mean(before)
 
 
@@ -342,3 +344,18 @@ def test_plan_refuses_bad_input_with_a_clear_message(case, tiny_nets, mug_scan, 
     named = {"empty": points, "three": points, "nan": points, "millimetres": points, "truncated": sampler}
     assert named.get(case, sampler) in r.stderr
     assert not out.exists()  # nothing written
+
+
+@pytest.mark.cuda
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="no CUDA device")
+def test_sampling_and_refinement_on_cuda_match_the_cpu(tiny_nets):
+    from dexfg_framework.nets.plan import NetPlanner, PlanConfig
+
+    cfg = PlanConfig(grasps=3, sim_refine=False)
+    out = {}
+    for device in ("cpu", "cuda"):
+        planner = NetPlanner("allegro", "mug", sampler=str(tiny_nets["sampler"]), refiner=str(tiny_nets["refine"]),
+                             device=device)
+        grasps, _, _ = planner.plan_object(planner.category.instance(1), None, cfg)
+        out[device] = torch.cat([g.q for g in grasps])
+    assert torch.allclose(out["cpu"], out["cuda"].cpu(), atol=1e-3)
