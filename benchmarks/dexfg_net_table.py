@@ -25,7 +25,7 @@ import torch
 
 from dexfg_framework.evaluate.metrics import EvalConfig
 from dexfg_framework.evaluate.report import evaluate_datasets, summarise
-from dexfg_framework.nets.plan import NetPlanner, complete_cloud, plan_cloud
+from dexfg_framework.nets.plan import NetPlanner, complete_cloud, plan_cloud, plan_instance
 from dexfg_framework.objects.cloud import read_cloud, write_cloud
 from dexfg_framework.objects.scan import SensorNoise, ViewSphere, scan_view
 from dexfg_framework.registry import get_registry
@@ -109,6 +109,14 @@ def plan_all(args, reg) -> tuple[list[Path], dict]:
                     print(f"{hand}{variant} {cat.instance_name(index)}: IoU {summary['iou']:.3f}, sampling "
                           f"{summary['sampling_seconds']:.3f} s, best score {summary['grasps'][0]['score']:.3f}",
                           flush=True)
+        if args.full_meshes:  # the paper's setting for its Table VI: complete meshes
+            for index in cat.test_indices[:args.instances]:
+                for hand, planner in planners.items():
+                    out = args.out / f"{hand}-mesh" / name / cat.instance_name(index)
+                    folders.append(out)
+                    if not (out / "manifest.json").is_file():
+                        plan_instance(planner, index, out, {"planner": "dexfg-net", "grasps": args.grasps, "seed": 0,
+                                                            "sim_refine": True, "refine": True, "object": "mesh"})
     return folders, stats
 
 
@@ -117,12 +125,15 @@ def table(summary: dict, hands: list[str], categories: list[str]) -> str:
     cols = categories
     lines = ["| method | " + " | ".join(cols) + " | average |", "|---" * (len(cols) + 2) + "|"]
     for hand in hands:
-        for label, method in (("sampler + RefineNet", f"dexfg-net/{hand}"),
-                              ("sampler only", f"dexfg-net/{hand} (no RefineNet)")):
+        for label, method in (("sampler + RefineNet, partial clouds", f"dexfg-net/{hand}"),
+                              ("sampler only, partial clouds", f"dexfg-net/{hand} (no RefineNet)"),
+                              ("sampler + RefineNet, full meshes", f"dexfg-net/{hand} (full mesh)")):
             m = summary["methods"].get(method, {})
             vals = [m.get("categories", {}).get(c, {}).get("success_rate") for c in cols]
             got = [v for v in vals if v is not None]
-            lines.append(f"| DexFG-Net {hand}, {label} (ours, partial clouds) | "
+            if not m:
+                continue
+            lines.append(f"| DexFG-Net {hand}, {label} (ours) | "
                          + " | ".join("-" if v is None else f"{v:.2f}" for v in vals)
                          + (f" | {sum(got) / len(got):.3f} |" if got else " | - |"))
         if hand in opt:
@@ -147,6 +158,7 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--threads", type=int, default=None)
     ap.add_argument("--markdown", type=Path, default=None)
+    ap.add_argument("--full-meshes", action="store_true", help="also plan on the test instances' own meshes")
     ap.add_argument("--complete-only", action="store_true", help="only scan and complete the clouds (kept for later runs)")
     args = ap.parse_args()
     if args.threads:
@@ -168,10 +180,14 @@ def main() -> None:
     results = evaluate_datasets(folders, EvalConfig(), args.workers)
     summary = summarise(results)
     text = table(summary, args.hands, args.categories)
-    head = (f"{environment_line()}\n\nDexFG-Net from partial clouds: {len(folders)} datasets, {len(results)} grasps; "
-            f"completion median {statistics.median(stats['completion']):.1f} s over {len(stats['completion'])} clouds; "
-            f"sampling + RefineNet median {statistics.median(stats['sampling']):.3f} s per {args.grasps} grasps "
-            f"(x{4} candidates); planning {t_plan:.0f} s, evaluation {time.perf_counter() - t0 - t_plan:.0f} s\n")
+    def med(values, digits):
+        return f"{statistics.median(values):.{digits}f}" if values else "-"
+
+    head = (f"{environment_line()}\n\nDexFG-Net: {len(folders)} datasets, {len(results)} grasps; completion median "
+            f"{med(stats['completion'], 1)} s over {len(stats['completion'])} clouds; sampling + RefineNet median "
+            f"{med(stats['sampling'], 3)} s per {args.grasps} grasps (x{4} candidates) over "
+            f"{len(stats['sampling'])} plans made in this run; planning {t_plan:.0f} s, evaluation "
+            f"{time.perf_counter() - t0 - t_plan:.0f} s\n")
     per = {m: {k: v for k, v in e.items() if k != "categories"} for m, e in summary["methods"].items()}
     print(head)
     print(text)

@@ -44,6 +44,8 @@ def method_label(manifest: dict) -> str:
         label += f" init={cfg['init']}"
     if cfg.get("planner") == "dexfg-net" and cfg.get("refine_steps") == 0:
         label += " (no RefineNet)"
+    if cfg.get("planner") == "dexfg-net" and cfg.get("object") == "mesh":
+        label += " (full mesh)"
     if not cfg.get("refine", True):
         label += " (no refine)"
     return label

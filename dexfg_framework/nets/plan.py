@@ -286,7 +286,8 @@ def plan_instance(planner: NetPlanner, instance, out, config: dict) -> dict:
     write the grasps as a dataset in ``out`` (new, or resumed with the same settings)."""
     cat, model = planner.category, planner.model
     obj = cat.instance(instance)
-    pcfg = PlanConfig(grasps=config["grasps"], seed=config["seed"], sim_refine=config.get("sim_refine", True))
+    pcfg = PlanConfig(grasps=config["grasps"], seed=config["seed"], sim_refine=config.get("sim_refine", True),
+                      **({"iterations": config["refine_steps"]} if config.get("refine_steps") is not None else {}))
     grasps, target, seconds = planner.plan_object(obj, None, pcfg)
     plan = CloudPlan(None, np.eye(4), obj, target, grasps, seconds)
     manifest = {"framework_version": __version__, "hand": model.name, "hand_spec_hash": model.description.spec_hash(),

@@ -252,10 +252,15 @@ def test_nets_list_shows_installed_weights_and_provenance(tiny_nets, tmp_path):
     (folder / "broken.safetensors").write_bytes(b"not weights")
     r = run_dexfg(["nets", "list", "--json"], env={"DEXFG_NETS": str(tmp_path / "nets")})
     assert r.returncode == 0, r.stderr
-    rows = {Path(x["path"]).name: x for x in json.loads(r.stdout)}
-    assert rows["sampler.safetensors"]["kind"] == "sampler" and rows["sampler.safetensors"]["categories"] == ["mug"]
-    assert rows["sampler.safetensors"]["steps"] == 20 and rows["sampler.safetensors"]["grasps"] == 8
-    assert "not a readable safetensors file" in rows["broken.safetensors"]["problem"]
+    rows = {x["path"]: x for x in json.loads(r.stdout)}
+    mine = rows[str(folder / "sampler.safetensors")]
+    assert mine["kind"] == "sampler" and mine["categories"] == ["mug"] and mine["where"] == str(tmp_path / "nets")
+    assert mine["steps"] == 20 and mine["grasps"] == 8
+    assert "not a readable safetensors file" in rows[str(folder / "broken.safetensors")]["problem"]
+    # the weights shipped with the built-in hands are listed after the user's, with their provenance
+    shipped = [x for x in rows.values() if x["where"] == "hand allegro"]
+    assert {x["kind"] for x in shipped} == {"sampler", "refine"}
+    assert all(len(x["categories"]) == 10 and x["command"].startswith("dexfg train") for x in shipped)
 
 
 @pytest.fixture(scope="module")
@@ -359,3 +364,21 @@ def test_sampling_and_refinement_on_cuda_match_the_cpu(tiny_nets):
         grasps, _, _ = planner.plan_object(planner.category.instance(1), None, cfg)
         out[device] = torch.cat([g.q for g in grasps])
     assert torch.allclose(out["cpu"], out["cuda"].cpu(), atol=1e-3)
+
+
+@pytest.mark.parametrize("hand", ["allegro", "schunk_svh"])
+def test_shipped_weights_cover_every_category_and_never_saw_a_test_instance(hand, registry, tmp_path, monkeypatch):
+    from dexfg_framework.nets.weights import find_net
+
+    monkeypatch.setenv("DEXFG_NETS", str(tmp_path))  # no user weights in the way
+    model = hand_model(hand)
+    for kind in ("sampler", "refine"):
+        path = find_net(registry, kind, hand, "mug")
+        assert path.parent == registry.hand(hand).folder / "nets"
+        net = load_net(path, kind, model)
+        assert sorted(net.categories) == sorted(registry.categories())
+        for name, seen in net.info["data"]["categories"].items():
+            cat = registry.category(name)
+            test = {cat.instance_name(i) for i in cat.test_indices}
+            assert seen["instances"] and not set(seen["instances"]) & test
+        assert net.info["seed"] == 0 and net.info["command"].startswith(f"dexfg train {kind} --hand {hand}")
