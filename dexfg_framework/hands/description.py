@@ -66,11 +66,14 @@ class HandDescription:
                                                for c in self.couplings])
 
     def spec_hash(self) -> str:
-        """SHA-256 over hand.yaml, anchors.yaml and the resolved URDF: identifies this exact hand."""
+        """SHA-256 over hand.yaml, anchors.yaml and the resolved URDF: identifies this exact hand,
+        wherever its folder is (the folder's path, which xacro writes into the URDF, is left out:
+        weights and datasets made in one checkout match the same hand in another)."""
         h = hashlib.sha256()
         h.update((self.folder / HAND_FILE).read_bytes())
         h.update((self.folder / self.spec.anchors).read_bytes())
-        h.update(self.urdf.xml.encode())
+        h.update(self.urdf.xml.replace(str(self.folder.resolve()), "<hand folder>")
+                 .replace(str(self.folder), "<hand folder>").encode())
         return h.hexdigest()
 
 

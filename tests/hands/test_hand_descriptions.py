@@ -146,3 +146,17 @@ def test_closed_pose_flexes_fingertips_towards_the_palm_side(name):
     moved_in = (kp_closed[0, tips].norm(dim=-1) < kp_open[0, tips].norm(dim=-1)) | \
                (kp_closed[0, tips, 2] > kp_open[0, tips, 2] + 1e-3)
     assert bool(moved_in.all()), [m.keypoint_names[i] for i, ok in zip(tips, moved_in) if not ok]
+
+
+def test_spec_hash_names_the_hand_not_where_its_folder_is(hand_copy):
+    """Weights and datasets record the hand's spec hash; a checkout elsewhere (xacro writes the
+    folder's path into the URDF) must give the same hash, an edited hand another."""
+    from dexfg_framework.hands.description import load_hand_folder
+
+    a, b = hand_copy("allegro"), hand_copy("allegro")
+    assert a != b
+    assert load_hand_folder(a).spec_hash() == load_hand_folder(b).spec_hash() == load_hand_folder(
+        HAND_DIR / "allegro").spec_hash()
+    text = (b / "hand.yaml").read_text()
+    (b / "hand.yaml").write_text(text + "\n# edited\n")
+    assert load_hand_folder(b).spec_hash() != load_hand_folder(a).spec_hash()
