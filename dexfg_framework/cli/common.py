@@ -74,3 +74,19 @@ def damaged_exit(datasets: list[GraspDataset]) -> int:
     print(f"dexfg: {n} damaged line(s) skipped (nothing was changed); `dexfg dataset repair {folders}` "
           "moves them to quarantine files", file=sys.stderr)
     return 2
+
+
+def step_progress(steps: int, line):
+    """A training progress callback ``(step, terms)`` that rewrites one stderr line at most every
+    2 s (and at the last step); ``line(step, terms, steps_per_second)`` gives its text."""
+    import time
+
+    t0 = time.perf_counter()
+    last = [0.0]
+
+    def progress(step: int, terms: dict) -> None:
+        now = time.perf_counter()
+        if now - last[0] > 2.0 or step == steps:
+            last[0] = now
+            print("\r" + line(step, terms, step / max(now - t0, 1e-9)), end="", file=sys.stderr, flush=True)
+    return progress

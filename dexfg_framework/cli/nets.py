@@ -59,7 +59,7 @@ def add_parser(sub, train_sub) -> None:
 def cmd_train(args) -> int:
     import torch
 
-    from dexfg_framework.cli.common import registry
+    from dexfg_framework.cli.common import registry, step_progress
     from dexfg_framework.cli.shape import _settings
     from dexfg_framework.errors import DexfgError
     from dexfg_framework.nets.data import load_training_set
@@ -82,15 +82,9 @@ def cmd_train(args) -> int:
     print(f"{args.hand} {args.kind}: {data.grasps} grasps of {len(data.objects)} objects in "
           f"{len(data.categories)} categories ({', '.join(data.categories)})", file=sys.stderr)
     t0 = time.perf_counter()
-    last = [0.0]
-
-    def progress(step: int, terms: dict) -> None:
-        now = time.perf_counter()
-        if now - last[0] > 2.0 or step == cfg.steps:
-            last[0] = now
-            shown = "  ".join(f"{k} {v:.4g}" for k, v in terms.items())
-            print(f"\r{args.kind}: step {step}/{cfg.steps}  {shown}  {step / max(now - t0, 1e-9):.2f} steps/s",
-                  end="", file=sys.stderr, flush=True)
+    progress = step_progress(cfg.steps, lambda step, terms, rate: (
+        f"{args.kind}: step {step}/{cfg.steps}  " + "  ".join(f"{k} {v:.4g}" for k, v in terms.items())
+        + f"  {rate:.2f} steps/s"))
 
     command = "dexfg " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     path = train_network(args.kind, data, out, cfg, resume=not args.no_resume, progress=progress, command=command)

@@ -4,7 +4,6 @@ from __future__ import annotations
 import json
 import shlex
 import sys
-import time
 from pathlib import Path
 
 
@@ -47,7 +46,7 @@ def add_parser(sub):
 def cmd_train_shape(args) -> int:
     import torch
 
-    from dexfg_framework.cli.common import registry
+    from dexfg_framework.cli.common import registry, step_progress
     from dexfg_framework.errors import DexfgError
     from dexfg_framework.shape.train import train_config_for, train_shape_model
 
@@ -62,16 +61,9 @@ def cmd_train_shape(args) -> int:
         raise DexfgError(f"{out} exists; pass --force to train again and overwrite it")
     cfg = train_config_for(cat, steps=args.steps, seed=args.seed, checkpoint_every=args.checkpoint_every,
                            w_warp=args.w_warp, warp_prior=args.warp_prior, **_settings(args.set))
-    t0 = time.perf_counter()
-    last = [0.0]
-
-    def progress(step: int, terms: dict) -> None:
-        now = time.perf_counter()
-        if now - last[0] > 2.0 or step == cfg.steps:
-            last[0] = now
-            rate = step / max(now - t0, 1e-9)
-            print(f"\r{cat.name}: step {step}/{cfg.steps}  sdf L1 {terms['sdf']:.5f}  total {terms['total']:.5f}  "
-                  f"{rate:.1f} steps/s", end="", file=sys.stderr, flush=True)
+    progress = step_progress(cfg.steps, lambda step, terms, rate: (
+        f"{cat.name}: step {step}/{cfg.steps}  sdf L1 {terms['sdf']:.5f}  total {terms['total']:.5f}  "
+        f"{rate:.1f} steps/s"))
 
     command = "dexfg " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     model = train_shape_model(cat, out, cfg, resume=not args.no_resume, progress=progress, command=command)

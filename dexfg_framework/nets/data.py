@@ -158,19 +158,26 @@ def hand_depth(model: HandModel, target: GraspTarget, q: Tensor, wrist: Tensor) 
     return torch.relu(-target.sdf(pts)).amax(1)
 
 
+def perturb(model: HandModel, q: Tensor, W: Tensor, gen: torch.Generator, joints: float, translation: float,
+            rotation: float) -> tuple[Tensor, Tensor]:
+    """Gaussian perturbations of (B, Ja) / (B, 4, 4) grasps: joints (clamped into the limits), then
+    the palm's orientation (a random axis) and position; standard deviations in rad, m, rad."""
+    B = q.shape[0]
+    lo, hi = model.limits(q.dtype)
+    q2 = torch.minimum(torch.maximum(q + joints * torch.randn(q.shape, generator=gen, dtype=q.dtype), lo), hi)
+    W2 = W.clone()
+    W2[:, :3, :3] = axis_angle_to_matrix(rotation * torch.randn((B, 3), generator=gen, dtype=q.dtype)) @ W[:, :3, :3]
+    W2[:, :3, 3] = W[:, :3, 3] + translation * torch.randn((B, 3), generator=gen, dtype=q.dtype)
+    return q2, W2
+
+
 @torch.no_grad()
 def augment(model: HandModel, obj: ObjectGrasps, q: Tensor, wrist: Tensor, gen: torch.Generator,
             cfg: AugmentConfig = AugmentConfig()) -> tuple[Tensor, Tensor]:
     """Augmented copies of (B, Ja) / (B, 4, 4) grasps of ``obj``; a copy that goes deeper into the
     object than its source by more than ``cfg.max_extra_penetration`` is replaced by the source."""
     B = q.shape[0]
-
-    def noise(*shape):
-        return torch.randn(shape, generator=gen, dtype=q.dtype)
-
-    lo, hi = model.limits(q.dtype)
-    q2 = torch.minimum(torch.maximum(q + cfg.joints * noise(B, q.shape[1]), lo), hi)
-    W2 = wrist.clone()
+    W_sym = wrist
     if obj.symmetry_axis is not None:
         axis = torch.as_tensor(obj.symmetry_axis, dtype=q.dtype)
         angle = (torch.rand(B, 1, generator=gen, dtype=q.dtype) * 2 - 1) * cfg.symmetry_angle
@@ -178,8 +185,7 @@ def augment(model: HandModel, obj: ObjectGrasps, q: Tensor, wrist: Tensor, gen: 
         S = torch.eye(4, dtype=q.dtype).repeat(B, 1, 1)
         S[:, :3, :3] = axis_angle_to_matrix(axis * angle)
         S[:, :3, 3] = axis * shift
-        W2 = S @ W2
-    W2[:, :3, :3] = axis_angle_to_matrix(cfg.rotation * noise(B, 3)) @ W2[:, :3, :3]
-    W2[:, :3, 3] += cfg.translation * noise(B, 3)
+        W_sym = S @ wrist
+    q2, W2 = perturb(model, q, W_sym, gen, cfg.joints, cfg.translation, cfg.rotation)
     keep = hand_depth(model, obj.target, q2, W2) <= hand_depth(model, obj.target, q, wrist) + cfg.max_extra_penetration
     return torch.where(keep[:, None], q2, q), torch.where(keep[:, None, None], W2, wrist)

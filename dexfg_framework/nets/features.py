@@ -53,13 +53,14 @@ class RefineFeatures:
         self.model = model
         self.target = target
         device = target.object_points.device
-        # segment -> hand sample indices, region points; padded like the loss's pair tensors
-        segs = target.segment_points(model)
-        self.seg_ids = [s for s in segs if s in target.segment_regions]
-        if self.seg_ids:
-            self.seg_idx = torch.stack([torch.as_tensor(np.resize(segs[s].numpy(), 48)) for s in self.seg_ids]).to(device)
-            self.seg_reg = torch.stack([torch.as_tensor(np.resize(target.segment_regions[s].cpu().numpy(), (96, 3)))
-                                        for s in self.seg_ids]).to(device)
+        # each segment's hand samples and its own contact region: the matching pairs of the loss's
+        # padded pair tensors (every segment there has a region)
+        self.seg_ids = list(target.segment_points(model))
+        pairs = target.pair_tensors(model)
+        if pairs is not None:
+            idx, reg, same, _ = pairs
+            self.seg_idx = idx.to(device)
+            self.seg_reg = reg[same.float().argmax(1)].to(device)
         self.anchor_idx, self.anchor_reg = target.anchor_tensors(model)
         self.anchor_slots = ([canonical.ANCHOR_INDEX[model.anchor_names[int(i)]] for i in self.anchor_idx]
                              if self.anchor_idx is not None else [])

@@ -30,7 +30,6 @@ from dexfg_framework.atomic import atomic_path
 from dexfg_framework.contact.posed_hand import PosedHand
 from dexfg_framework.contact.render import render_grasp_views
 from dexfg_framework.evaluate.metrics import functionality
-from dexfg_framework.geometry.transforms import matrix_to_quaternion
 from dexfg_framework.nets.data import hand_depth
 from dexfg_framework.nets.features import RefineFeatures, object_input
 from dexfg_framework.nets.grasp import GraspCoder
@@ -44,16 +43,13 @@ from dexfg_framework.shape.evaluate import completion_metrics
 from dexfg_framework.shape.model import ShapeModel
 from dexfg_framework.sim.refine import RefineConfig as SimRefineConfig, RefineResult, refine_grasp
 from dexfg_framework.synth.dataset import GraspDataset
-from dexfg_framework.synth.pipeline import Synthesizer
+from dexfg_framework.synth.pipeline import Synthesizer, joint_records, pose_record, refined_record
 
 if TYPE_CHECKING:
     import trimesh
 
     from dexfg_framework.optim.target import GraspTarget
     from dexfg_framework.registry.manager import Registry
-
-
-FRAME = "palm frame of the hand in the object frame (object scaled by scale)"
 
 
 @dataclass(frozen=True)
@@ -176,19 +172,6 @@ def carry_grasp(W: Tensor, rigid: np.ndarray, hand_scale: float) -> Tensor:
     return M[None] @ W
 
 
-def _pose_dict(W: Tensor, frame: str = FRAME) -> dict:
-    W = W.detach().double()
-    return {"position": [round(float(x), 6) for x in W[0, :3, 3]],
-            "quaternion_wxyz": [round(float(x), 6) for x in matrix_to_quaternion(W[0, :3, :3])], "frame": frame}
-
-
-def _joints(model, q: Tensor) -> tuple[dict, dict]:
-    q = q.detach().double()
-    full = model.full_joint_angles(q)[0]
-    return ({n: round(float(v), 6) for n, v in zip(model.actuated_joint_names, q[0])},
-            {n: round(float(v), 6) for n, v in zip(model.joint_names, full)})
-
-
 def ground_truth_of(cloud: CloudFile, category) -> tuple[str, int, np.ndarray] | None:
     """(instance name, index, camera -> instance-frame pose) when the cloud's metadata names an
     instance of ``category`` and its camera pose (a ``dexfg scan`` file), else None."""
@@ -244,8 +227,8 @@ def _record(planner: NetPlanner, plan: CloudPlan, k: int, g: PlannedGrasp, truth
 
     W0 = syn.demo_wrist.clone().double()
     W0[:, :3, 3] *= syn.scale
-    aq, fq = _joints(model, g.q)
-    sq, sfq = _joints(model, g.sampled_q)
+    aq, fq = joint_records(model, g.q)
+    sq, sfq = joint_records(model, g.sampled_q)
     name = truth[0] if truth else plan.obj.name
     c = plan.completion
     if c is None:
@@ -260,9 +243,10 @@ def _record(planner: NetPlanner, plan: CloudPlan, k: int, g: PlannedGrasp, truth
             "grasp_index": k, "planner_score": round(g.score, 6),
             "planner_info": {"precision": round(g.precision, 4), "recall": round(g.recall, 4),
                              "depth_mm": round(g.depth * 1000, 3)},
-            "demo_wrist": _pose_dict(placed(W0)),
-            "optimized": {"q": aq, "q_full": fq, "wrist": _pose_dict(placed(g.wrist))}, "refined": _sim(model, g, placed),
-            "sampled": {"q": sq, "q_full": sfq, "wrist": _pose_dict(placed(g.sampled_wrist))},
+            "demo_wrist": pose_record(placed(W0)),
+            "optimized": {"q": aq, "q_full": fq, "wrist": pose_record(placed(g.wrist))},
+            "refined": None if g.sim is None else refined_record(model, g.sim, placed(g.sim.wrist)),
+            "sampled": {"q": sq, "q_full": sfq, "wrist": pose_record(placed(g.sampled_wrist))},
             "object": obj_info,
             "timing": {"completion": round(c.seconds["total"], 3) if c else 0.0,
                        "target": round(plan.seconds["target"], 3), "sampling": round(plan.seconds["sampling"], 4),
@@ -271,14 +255,14 @@ def _record(planner: NetPlanner, plan: CloudPlan, k: int, g: PlannedGrasp, truth
                        "per_grasp": round(plan.seconds["sampling"] / max(len(plan.grasps), 1), 5)}}
 
 
-def _sim(model, g: PlannedGrasp, placed) -> dict | None:
-    """A record's ``refined`` field: the MuJoCo refinement of the planned grasp, if it was run."""
-    if g.sim is None:
-        return None
-    aq, fq = _joints(model, g.sim.q)
-    return {"q": aq, "q_full": fq, "wrist": _pose_dict(placed(g.sim.wrist)),
-            "penetration_before_mm": round(g.sim.penetration_before * 1000, 3),
-            "penetration_after_mm": round(g.sim.penetration_after * 1000, 3), "contacts": g.sim.contacts}
+def _manifest(planner: NetPlanner, config: dict, instance: str, **extra) -> dict:
+    """The manifest of a planned dataset: hand, category, settings (hashed) and the networks used."""
+    model = planner.model
+    return {"framework_version": __version__, "hand": model.name, "hand_spec_hash": model.description.spec_hash(),
+            "category": planner.category.name,
+            "config_hash": hashlib.sha256(json.dumps(config, sort_keys=True).encode()).hexdigest()[:16],
+            "config": config, "seed": config["seed"], "instances": [instance], **extra,
+            "sampler": str(planner.sampler.path), "refiner": str(planner.refiner.path)}
 
 
 def plan_instance(planner: NetPlanner, instance, out, config: dict) -> dict:
@@ -290,11 +274,7 @@ def plan_instance(planner: NetPlanner, instance, out, config: dict) -> dict:
                       **({"iterations": config["refine_steps"]} if config.get("refine_steps") is not None else {}))
     grasps, target, seconds = planner.plan_object(obj, None, pcfg)
     plan = CloudPlan(None, np.eye(4), obj, target, grasps, seconds)
-    manifest = {"framework_version": __version__, "hand": model.name, "hand_spec_hash": model.description.spec_hash(),
-                "category": cat.name, "config_hash": hashlib.sha256(json.dumps(config, sort_keys=True).encode()
-                                                                    ).hexdigest()[:16],
-                "config": config, "seed": config["seed"], "instances": [obj.name],
-                "sampler": str(planner.sampler.path), "refiner": str(planner.refiner.path)}
+    manifest = _manifest(planner, config, obj.name)
     with GraspDataset.create_or_resume(out, manifest, {"hand": model.name, "category": cat.name, **config}) as ds:
         for k, g in enumerate(grasps):
             rec = _record(planner, plan, k, g, (obj.name, obj.index, np.eye(4)), None, "")
@@ -330,11 +310,7 @@ def plan_cloud(planner: NetPlanner, cloud: CloudFile, out, lock, config: dict, r
         summary["ground_truth"] = truth[0]
         to_truth = truth[2] @ similarity_to_rigid(c.pose, c.scale)
     mesh_rel = f"objects/{plan.obj.name}.ply"
-    manifest = {"framework_version": __version__, "hand": model.name, "hand_spec_hash": model.description.spec_hash(),
-                "category": cat.name, "config_hash": hashlib.sha256(json.dumps(config, sort_keys=True).encode()
-                                                                    ).hexdigest()[:16],
-                "config": config, "seed": config["seed"], "instances": [truth[0] if truth else plan.obj.name],
-                "cloud": str(cloud.path), "sampler": str(planner.sampler.path), "refiner": str(planner.refiner.path)}
+    manifest = _manifest(planner, config, truth[0] if truth else plan.obj.name, cloud=str(cloud.path))
     with GraspDataset.create_or_resume(out, manifest, {"hand": model.name, "category": cat.name, **config},
                                        lock=lock) as ds:
         (out / "objects").mkdir(exist_ok=True)

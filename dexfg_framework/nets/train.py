@@ -31,8 +31,8 @@ from torch import Tensor
 
 from dexfg_framework.atomic import atomic_path
 from dexfg_framework.errors import DexfgError
-from dexfg_framework.geometry.transforms import axis_angle_to_matrix, rotation_angle
-from dexfg_framework.nets.data import AugmentConfig, ObjectGrasps, TrainingSet, augment
+from dexfg_framework.geometry.transforms import rotation_angle
+from dexfg_framework.nets.data import AugmentConfig, ObjectGrasps, TrainingSet, augment, perturb
 from dexfg_framework.nets.features import RefineFeatures, object_input
 from dexfg_framework.nets.grasp import GraspCoder
 from dexfg_framework.nets.networks import GraspCVAE, RefineConfig, RefineNet, SamplerConfig
@@ -96,16 +96,48 @@ def _batch(data: TrainingSet, gen: torch.Generator, objects: int, grasps: int) -
     return out
 
 
-class SamplerTrainer:
-    """The CVAE, its optimiser and one training step."""
+class _Trainer:
+    """A network, its optimiser and schedule, and the step both kinds share: a seeded batch of
+    objects, each one's terms (:meth:`object_terms`) backpropagated, their means returned."""
 
-    def __init__(self, data: TrainingSet, cfg: SamplerTrainConfig):
+    net: torch.nn.Module
+
+    def __init__(self, data: TrainingSet, cfg: SamplerTrainConfig | RefineTrainConfig, make_net):
         self.data, self.cfg = data, cfg
         self.coder = GraspCoder(data.model)
         torch.manual_seed(cfg.seed)
-        self.net = GraspCVAE(self.coder.size, len(data.categories), cfg.net)
+        self.net = make_net(self.coder.size)
         self.opt = torch.optim.Adam(self.net.parameters(), lr=cfg.lr)
         self.sched = torch.optim.lr_scheduler.CosineAnnealingLR(self.opt, T_max=max(cfg.steps, 1), eta_min=cfg.lr * 0.05)
+
+    def object_terms(self, obj: ObjectGrasps, idx: Tensor, gen: torch.Generator, step: int) -> dict[str, Tensor]:
+        raise NotImplementedError
+
+    def step(self, step: int) -> dict[str, float]:
+        cfg = self.cfg
+        gen = torch.Generator().manual_seed(cfg.seed * 1_000_003 + step)
+        self.opt.zero_grad(set_to_none=True)
+        sums: dict[str, float] = {}
+        batch = _batch(self.data, gen, cfg.objects_per_step, cfg.grasps_per_object)
+        for obj, idx in batch:
+            terms = self.object_terms(obj, idx, gen, step)
+            (terms["total"] / len(batch)).backward()
+            for name, v in terms.items():
+                sums[name] = sums.get(name, 0.0) + float(v.detach()) / len(batch)
+        torch.nn.utils.clip_grad_norm_(self.net.parameters(), 10.0)
+        self.opt.step()
+        self.sched.step()
+        return sums
+
+
+class SamplerTrainer(_Trainer):
+    """The CVAE and its terms."""
+
+    cfg: SamplerTrainConfig
+    net: GraspCVAE
+
+    def __init__(self, data: TrainingSet, cfg: SamplerTrainConfig):
+        super().__init__(data, cfg, lambda size: GraspCVAE(size, len(data.categories), cfg.net))
 
     def losses(self, obj: ObjectGrasps, q: Tensor, W: Tensor, points: Tensor, gen: torch.Generator,
                kl_weight: float) -> dict[str, Tensor]:
@@ -129,36 +161,12 @@ class SamplerTrainer:
                         + cfg.w_synthesis * out["synthesis"])
         return out
 
-    def step(self, step: int) -> dict[str, float]:
+    def object_terms(self, obj: ObjectGrasps, idx: Tensor, gen: torch.Generator, step: int) -> dict[str, Tensor]:
         cfg = self.cfg
-        gen = torch.Generator().manual_seed(cfg.seed * 1_000_003 + step)
         kl_weight = min(1.0, (step + 1) / cfg.kl_warmup) if cfg.kl_warmup else 1.0
-        self.opt.zero_grad(set_to_none=True)
-        sums: dict[str, float] = {}
-        batch = _batch(self.data, gen, cfg.objects_per_step, cfg.grasps_per_object)
-        for obj, idx in batch:
-            q, W = augment(self.data.model, obj, obj.q[idx], obj.wrist[idx], gen, cfg.augment)
-            points = object_input(obj.target, cfg.points, seed=int(torch.randint(0, 2 ** 31, (1,), generator=gen)))
-            terms = self.losses(obj, q, W, points, gen, kl_weight)
-            (terms["total"] / len(batch)).backward()
-            for name, v in terms.items():
-                sums[name] = sums.get(name, 0.0) + float(v.detach()) / len(batch)
-        torch.nn.utils.clip_grad_norm_(self.net.parameters(), 10.0)
-        self.opt.step()
-        self.sched.step()
-        return sums
-
-
-def perturb(model, q: Tensor, W: Tensor, gen: torch.Generator, joints: float, translation: float,
-            rotation: float) -> tuple[Tensor, Tensor]:
-    """Gaussian perturbations of (B, Ja) / (B, 4, 4) grasps (joints clamped into the limits)."""
-    B = q.shape[0]
-    lo, hi = model.limits(q.dtype)
-    q2 = torch.minimum(torch.maximum(q + joints * torch.randn(q.shape, generator=gen), lo), hi)
-    W2 = W.clone()
-    W2[:, :3, :3] = axis_angle_to_matrix(rotation * torch.randn((B, 3), generator=gen)) @ W[:, :3, :3]
-    W2[:, :3, 3] = W[:, :3, 3] + translation * torch.randn((B, 3), generator=gen)
-    return q2, W2
+        q, W = augment(self.data.model, obj, obj.q[idx], obj.wrist[idx], gen, cfg.augment)
+        points = object_input(obj.target, cfg.points, seed=int(torch.randint(0, 2 ** 31, (1,), generator=gen)))
+        return self.losses(obj, q, W, points, gen, kl_weight)
 
 
 def refine_steps(net: RefineNet, coder: GraspCoder, features: RefineFeatures, g: Tensor, category: Tensor,
@@ -183,16 +191,14 @@ def grasp_distance(coder: GraspCoder, g1: Tensor, g2: Tensor) -> Tensor:
             + rotation_angle(W1[:, :3, :3], W2[:, :3, :3]))
 
 
-class RefineTrainer:
-    """The RefineNet, its optimiser and one training step."""
+class RefineTrainer(_Trainer):
+    """The RefineNet and its terms."""
+
+    cfg: RefineTrainConfig
+    net: RefineNet
 
     def __init__(self, data: TrainingSet, cfg: RefineTrainConfig):
-        self.data, self.cfg = data, cfg
-        self.coder = GraspCoder(data.model)
-        torch.manual_seed(cfg.seed)
-        self.net = RefineNet(self.coder.size, RefineFeatures.size, len(data.categories), cfg.net)
-        self.opt = torch.optim.Adam(self.net.parameters(), lr=cfg.lr)
-        self.sched = torch.optim.lr_scheduler.CosineAnnealingLR(self.opt, T_max=max(cfg.steps, 1), eta_min=cfg.lr * 0.05)
+        super().__init__(data, cfg, lambda size: RefineNet(size, RefineFeatures.size, len(data.categories), cfg.net))
         self._features: dict[str, RefineFeatures] = {}
         self.weights = replace(cfg.weights, lambda6=cfg.weights.lambda6 * cfg.w_penetration,
                                hand_in_object=cfg.weights.hand_in_object * cfg.w_penetration)
@@ -218,23 +224,11 @@ class RefineTrainer:
         out["total"] = cfg.w_distance * out["distance"] + cfg.w_synthesis * out["synthesis"]
         return out
 
-    def step(self, step: int) -> dict[str, float]:
+    def object_terms(self, obj: ObjectGrasps, idx: Tensor, gen: torch.Generator, step: int) -> dict[str, Tensor]:
         cfg = self.cfg
-        gen = torch.Generator().manual_seed(cfg.seed * 1_000_003 + step)
-        self.opt.zero_grad(set_to_none=True)
-        sums: dict[str, float] = {}
-        batch = _batch(self.data, gen, cfg.objects_per_step, cfg.grasps_per_object)
-        for obj, idx in batch:
-            q, W = perturb(self.data.model, obj.q[idx], obj.wrist[idx], gen, cfg.perturb_joints,
-                           cfg.perturb_translation, cfg.perturb_rotation)
-            terms = self.losses(obj, q, W)
-            (terms["total"] / len(batch)).backward()
-            for name, v in terms.items():
-                sums[name] = sums.get(name, 0.0) + float(v.detach()) / len(batch)
-        torch.nn.utils.clip_grad_norm_(self.net.parameters(), 10.0)
-        self.opt.step()
-        self.sched.step()
-        return sums
+        q, W = perturb(self.data.model, obj.q[idx], obj.wrist[idx], gen, cfg.perturb_joints,
+                       cfg.perturb_translation, cfg.perturb_rotation)
+        return self.losses(obj, q, W)
 
 
 def _config_key(kind: str, cfg, data: TrainingSet) -> str:

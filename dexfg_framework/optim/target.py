@@ -92,7 +92,7 @@ class GraspTarget:
                 seg_ids = list(segs)
                 idx = torch.stack([torch.as_tensor(np.resize(segs[s].numpy(), SEGMENT_SAMPLES)) for s in seg_ids])
                 reg_ids = list(self.segment_regions)
-                reg = torch.stack([torch.as_tensor(np.resize(self.segment_regions[r].numpy(), (REGION_SAMPLES, 3)))
+                reg = torch.stack([torch.as_tensor(np.resize(self.segment_regions[r].cpu().numpy(), (REGION_SAMPLES, 3)))
                                    for r in reg_ids])
                 same = torch.tensor([[s == r for r in reg_ids] for s in seg_ids])
                 sep = torch.tensor([[self.demo_separation.get((s, r), float("inf")) for r in reg_ids]
@@ -109,7 +109,7 @@ class GraspTarget:
                 self._index[key] = (None, None)
             else:
                 idx = torch.tensor([model.anchor_names.index(a) for a in names])
-                reg = torch.stack([torch.as_tensor(np.resize(self.anchor_regions[a].numpy(), (REGION_SAMPLES, 3)))
+                reg = torch.stack([torch.as_tensor(np.resize(self.anchor_regions[a].cpu().numpy(), (REGION_SAMPLES, 3)))
                                    for a in names])
                 self._index[key] = (idx, reg)
         return self._index[key]

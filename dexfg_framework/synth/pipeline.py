@@ -32,7 +32,7 @@ from dexfg_framework.registry import get_registry
 from dexfg_framework.retarget.mapping import (MappingConfig, direct_joint_angles, finger_assignment,
                                               finger_contact_counts, map_grasp)
 from dexfg_framework.shape.correspond import Correspondence, diffuse_contact
-from dexfg_framework.sim.refine import RefineConfig, refine_grasp
+from dexfg_framework.sim.refine import RefineConfig, RefineResult, refine_grasp
 from dexfg_framework.synth.dataset import GraspDataset, WriterLock, check_output_folder
 
 if TYPE_CHECKING:
@@ -62,18 +62,29 @@ class SynthConfig:
         return hashlib.sha256(json.dumps(self.as_dict(), sort_keys=True).encode()).hexdigest()[:16]
 
 
-def _pose(W: torch.Tensor) -> dict:
+def pose_record(W: torch.Tensor) -> dict:
+    """A (1, 4, 4) palm pose as a record's ``wrist`` field (rounded, wxyz quaternion)."""
     W = W.detach().double()
     return {"position": [round(float(x), 6) for x in W[0, :3, 3]],
             "quaternion_wxyz": [round(float(x), 6) for x in matrix_to_quaternion(W[0, :3, :3])],
             "frame": "palm frame of the hand in the object frame (object scaled by scale)"}
 
 
-def _joints(model, q: torch.Tensor) -> tuple[dict, dict]:
+def joint_records(model, q: torch.Tensor) -> tuple[dict, dict]:
+    """(1, Ja) joints as a record's ``q`` (actuated) and ``q_full`` (every movable joint) fields."""
     q = q.detach().double()
     full = model.full_joint_angles(q)[0]
     return ({n: round(float(v), 6) for n, v in zip(model.actuated_joint_names, q[0])},
             {n: round(float(v), 6) for n, v in zip(model.joint_names, full)})
+
+
+def refined_record(model, rr: RefineResult, wrist: torch.Tensor | None = None) -> dict:
+    """A MuJoCo refinement as a record's ``refined`` field (``wrist``: its palm pose carried into
+    another frame; default the refinement's own)."""
+    aq, fq = joint_records(model, rr.q)
+    return {"q": aq, "q_full": fq, "wrist": pose_record(rr.wrist if wrist is None else wrist),
+            "penetration_before_mm": round(rr.penetration_before * 1000, 3),
+            "penetration_after_mm": round(rr.penetration_after * 1000, 3), "contacts": rr.contacts}
 
 
 class Synthesizer:
@@ -172,7 +183,7 @@ class Synthesizer:
         base = {"hand": self.model.name, "hand_spec_hash": self.model.description.spec_hash(),
                 "category": self.category.name, "instance": obj.name, "instance_index": obj.index,
                 "scale": self.scale, "demo": self.demo.path.name, "finger_map": self.finger_map,
-                "planner": self.cfg.planner, "mapping": map_info, "demo_wrist": _pose(W0)}
+                "planner": self.cfg.planner, "mapping": map_info, "demo_wrist": pose_record(W0)}
         records = []
         t_refine = 0.0
         for k, (key, g) in enumerate(zip(self.record_keys(obj.name), planned)):
@@ -189,17 +200,13 @@ class Synthesizer:
             if "seed_index" in info:
                 record["best_seed"] = info.pop("seed_index")
             record["planner_info"] = info
-            aq, fq = _joints(self.model, q_opt)
-            record["optimized"] = {"q": aq, "q_full": fq, "wrist": _pose(W_opt)}
+            aq, fq = joint_records(self.model, q_opt)
+            record["optimized"] = {"q": aq, "q_full": fq, "wrist": pose_record(W_opt)}
             q_final, W_final = q_opt, W_opt
             if self.cfg.refine:
                 rr = refine_grasp(self.model, target.obj, q_opt.cpu(), W_opt.cpu(), self.cfg.refinement)
                 t_refine += rr.seconds
-                aq, fq = _joints(self.model, rr.q)
-                record["refined"] = {"q": aq, "q_full": fq, "wrist": _pose(rr.wrist),
-                                     "penetration_before_mm": round(rr.penetration_before * 1000, 3),
-                                     "penetration_after_mm": round(rr.penetration_after * 1000, 3),
-                                     "contacts": rr.contacts}
+                record["refined"] = refined_record(self.model, rr)
                 q_final, W_final = rr.q, rr.wrist
             else:
                 record["refined"] = None
