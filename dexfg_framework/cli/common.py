@@ -38,6 +38,22 @@ def float_in(low: float, high: float = float("inf"), high_open: bool = False):
     return parse
 
 
+def add_threads(parser, per_worker: bool = False) -> None:
+    """``--threads N``: torch's CPU threads for a command that computes."""
+    parser.add_argument("--threads", type=int_at_least(1), default=None,
+                        help=("torch CPU threads per worker process (default 1: the workers share the cores)"
+                              if per_worker else "torch CPU threads (default: torch's, one per core; with other "
+                              "jobs running, fewer is faster)"))
+
+
+def apply_threads(args) -> None:
+    """Use ``args.threads`` torch threads in this process, when given."""
+    if getattr(args, "threads", None):
+        import torch
+
+        torch.set_num_threads(args.threads)
+
+
 def registry(load: str):
     """The plugin registry with ``load`` ('hands' or 'categories') loaded; plugin problems go to stderr."""
     from dexfg_framework.registry import get_registry

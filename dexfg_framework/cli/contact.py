@@ -4,6 +4,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from dexfg_framework.cli.common import add_threads, apply_threads
+
 
 def add_parser(sub) -> None:
     from dexfg_framework.cli.common import int_at_least
@@ -24,6 +26,7 @@ def add_parser(sub) -> None:
     c.add_argument("--save", help="write the contact maps to this .npz")
     c.add_argument("--json", action="store_true", help="print the per-segment counts as JSON")
     c.add_argument("--points", type=int_at_least(1), default=2048, help="object surface samples")
+    add_threads(c)
     c.set_defaults(func=cmd_contact)
 
     d = sub.add_parser("demo", help="author and inspect demonstrations")
@@ -64,6 +67,7 @@ def cmd_contact(args) -> int:
     from dexfg_framework.contact.render import render_contact
     from dexfg_framework.errors import DexfgError
 
+    apply_threads(args)
     demo = _demo_for(args)
     if args.out and not args.out.lower().endswith(".png"):
         raise DexfgError(f"--out {args.out!r}: name the picture *.png")

@@ -4,6 +4,8 @@ from __future__ import annotations
 import json
 import sys
 
+from dexfg_framework.cli.common import add_threads
+
 
 def add_parser(sub) -> None:
     from dexfg_framework.cli.common import int_at_least
@@ -14,6 +16,7 @@ def add_parser(sub) -> None:
     e.add_argument("--report", help="write a Markdown report here (with a CSV and PNG plots beside it)")
     e.add_argument("--workers", type=int_at_least(1), default=None, help="processes (default: the CPU count)")
     e.add_argument("--no-sim", action="store_true", help="skip the MuJoCo SR and OD simulations")
+    add_threads(e, per_worker=True)
     e.set_defaults(func=cmd_eval)
 
     p = sub.add_parser("planners", help="grasp planners (DexFG's and the baselines, plus plugins')")
@@ -39,7 +42,8 @@ def cmd_eval(args) -> int:
     datasets = [GraspDataset.open(f, on_problem=print_problem) for f in args.folders]  # all checked before any work
     total = sum(len(d) for d in datasets)
     with tqdm(total=total, desc="evaluating", unit="grasp", file=sys.stderr) as bar:
-        results = evaluate_datasets(datasets, cfg, args.workers, progress=lambda r: bar.update(1))
+        results = evaluate_datasets(datasets, cfg, args.workers, progress=lambda r: bar.update(1),
+                                     threads=args.threads or 1)
     if not results:
         raise DexfgError(f"{', '.join(args.folders)}: no grasp records to evaluate")
     summary = summarise(results)

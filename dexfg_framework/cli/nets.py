@@ -7,6 +7,8 @@ import sys
 import time
 from pathlib import Path
 
+from dexfg_framework.cli.common import add_threads, apply_threads
+
 
 def add_parser(sub, train_sub) -> None:
     from dexfg_framework.cli.common import int_at_least
@@ -21,7 +23,7 @@ def add_parser(sub, train_sub) -> None:
                                      "the first folder of DEXFG_NETS)")
         t.add_argument("--steps", type=int_at_least(1), default=None)
         t.add_argument("--seed", type=int_at_least(0), default=None)
-        t.add_argument("--threads", type=int_at_least(1), default=None, help="torch CPU threads")
+        add_threads(t)
         t.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                        help="any other training setting, e.g. w_synthesis=0.2 or net.latent=32 (repeatable)")
         t.add_argument("--no-resume", action="store_true", help="ignore an existing checkpoint and start again")
@@ -50,15 +52,13 @@ def add_parser(sub, train_sub) -> None:
                    help="skip the MuJoCo attempt of each grasp on the completed object (synthesis's step 6)")
     p.add_argument("--iterations", type=int_at_least(0), default=None, help="shape completion steps (default 300)")
     p.add_argument("--seed", type=int_at_least(0), default=0)
-    p.add_argument("--threads", type=int_at_least(1), default=None)
+    add_threads(p)
     p.add_argument("--render", action="store_true", help="a PNG of the best grasps under OUT/renders/")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_plan)
 
 
 def cmd_train(args) -> int:
-    import torch
-
     from dexfg_framework.cli.common import registry, step_progress
     from dexfg_framework.cli.shape import _settings
     from dexfg_framework.errors import DexfgError
@@ -74,8 +74,7 @@ def cmd_train(args) -> int:
     if out.exists() and not args.force:
         raise DexfgError(f"{out} exists; pass --force to train again and overwrite it")
     cfg = config_for(args.kind, steps=args.steps, seed=args.seed, **_settings(args.set))
-    if args.threads:
-        torch.set_num_threads(args.threads)
+    apply_threads(args)
     reg = registry("categories")
     reg.hand(args.hand)
     data = load_training_set(args.hand, args.dataset, reg)
@@ -115,8 +114,6 @@ def cmd_list(args) -> int:
 
 
 def cmd_plan(args) -> int:
-    import torch
-
     from dexfg_framework.cli.common import registry
     from dexfg_framework.objects.cloud import read_cloud
     from dexfg_framework.synth.dataset import WriterLock, check_output_folder
@@ -127,8 +124,7 @@ def cmd_plan(args) -> int:
     check_output_folder(args.out, {"category": args.category})
     lock = WriterLock(args.out).acquire()
     try:
-        if args.threads:
-            torch.set_num_threads(args.threads)
+        apply_threads(args)
         cloud = read_cloud(args.points)
         reg = registry("categories")
         from dexfg_framework.nets.plan import NetPlanner

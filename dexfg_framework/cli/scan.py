@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from dexfg_framework.cli.common import add_threads, apply_threads
+
 
 def add_parser(sub) -> None:
     from dexfg_framework.cli.common import float_in, int_at_least
@@ -35,7 +37,7 @@ def add_parser(sub) -> None:
     c.add_argument("--out", required=True, help="the completed mesh (.ply, .obj, .stl or .off), in the cloud's frame")
     c.add_argument("--iterations", type=int_at_least(0), default=None, help="optimisation steps (default 300)")
     c.add_argument("--seed", type=int_at_least(0), default=0)
-    c.add_argument("--threads", type=int_at_least(1), default=None, help="torch CPU threads")
+    add_threads(c)
     c.add_argument("--render", metavar="PNG", help="also a picture: cloud, completion and (when known) truth")
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=cmd_complete)
@@ -87,8 +89,6 @@ _MESH_SUFFIXES = (".ply", ".obj", ".stl", ".off")
 
 
 def cmd_complete(args) -> int:
-    import torch
-
     from dexfg_framework.atomic import atomic_path
     from dexfg_framework.cli.common import registry
     from dexfg_framework.errors import DexfgError
@@ -102,8 +102,7 @@ def cmd_complete(args) -> int:
         raise DexfgError(f"--out {out}: give a mesh file name ending in {', '.join(_MESH_SUFFIXES)}")
     if out.is_dir():
         raise DexfgError(f"--out {out}: is a folder; give a mesh file name")
-    if args.threads:
-        torch.set_num_threads(args.threads)
+    apply_threads(args)
     cloud = read_cloud(args.points)
     cat = registry("categories").category(args.category)
     weights = cat.weights_path("shape_model")

@@ -6,6 +6,8 @@ import shlex
 import sys
 from pathlib import Path
 
+from dexfg_framework.cli.common import add_threads, apply_threads
+
 
 def add_parser(sub):
     """Add ``train`` (with ``train shape``) and ``correspond``; returns ``train``'s subparsers (the
@@ -20,7 +22,7 @@ def add_parser(sub):
                                  "CATEGORY_FOLDER/weights/shape_model.safetensors)")
     s.add_argument("--steps", type=int_at_least(1), default=None, help="training steps (default 1500)")
     s.add_argument("--seed", type=int_at_least(0), default=0)
-    s.add_argument("--threads", type=int_at_least(1), default=None, help="torch CPU threads")
+    add_threads(s)
     s.add_argument("--checkpoint-every", type=int_at_least(1), default=None)
     s.add_argument("--w-warp", type=float, default=None,
                    help="weight of the point-wise warp regulariser (default: category.yaml shape_training, else 0.05)")
@@ -39,19 +41,17 @@ def add_parser(sub):
     e.add_argument("--category", required=True)
     e.add_argument("--weights", help="a shape model file instead of the category's")
     e.add_argument("--json", action="store_true")
+    add_threads(e)
     e.set_defaults(func=cmd_eval)
     return ts
 
 
 def cmd_train_shape(args) -> int:
-    import torch
-
     from dexfg_framework.cli.common import registry, step_progress
     from dexfg_framework.errors import DexfgError
     from dexfg_framework.shape.train import train_config_for, train_shape_model
 
-    if args.threads:
-        torch.set_num_threads(args.threads)
+    apply_threads(args)
     cat = registry("categories").category(args.category)
     out = Path(args.out) if args.out else (cat.weights_path("shape_model")
                                            or cat.folder / "weights" / "shape_model.safetensors")
@@ -101,6 +101,7 @@ def cmd_eval(args) -> int:
     from dexfg_framework.shape.evaluate import evaluate_keypoints
     from dexfg_framework.shape.model import ShapeModel
 
+    apply_threads(args)
     cat = registry("categories").category(args.category)
     corr = (Correspondence(ShapeModel.load(args.weights), template=cat.instance(0))
             if args.weights else Correspondence.for_category(cat))

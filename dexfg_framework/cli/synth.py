@@ -5,6 +5,8 @@ import json
 import sys
 from typing import Any
 
+from dexfg_framework.cli.common import add_threads, apply_threads
+
 
 def add_parser(sub) -> None:
     from dexfg_framework.cli.common import int_at_least
@@ -28,7 +30,7 @@ def add_parser(sub) -> None:
     s.add_argument("--seed", type=int_at_least(0), default=None)
     s.add_argument("--render", action="store_true", help="a PNG per object under OUT/renders/")
     s.add_argument("--out", required=True, help="dataset folder (created, or resumed)")
-    s.add_argument("--threads", type=int_at_least(1), default=None)
+    add_threads(s)
     s.add_argument("--device", default="cpu",
                    help="where the optimisation runs: cpu (default), cuda or cuda:N (mapping and MuJoCo stay on the CPU)")
     s.set_defaults(func=cmd_synth)
@@ -45,8 +47,6 @@ def add_parser(sub) -> None:
 
 
 def cmd_synth(args) -> int:
-    import torch
-
     from dexfg_framework.cli.common import registry
     from dexfg_framework.synth.dataset import WriterLock, check_output_folder
     from dexfg_framework.synth.pipeline import config_with, instance_list, resolve_device, synthesize
@@ -60,8 +60,7 @@ def cmd_synth(args) -> int:
     check_output_folder(args.out, {"category": args.category, "config_hash": cfg.hash()})
     lock = WriterLock(args.out).acquire()
     try:
-        if args.threads:
-            torch.set_num_threads(args.threads)
+        apply_threads(args)
         reg = registry("categories")
         cat = reg.category(args.category)
         reg.hand(args.hand)  # a clear error for an unknown hand before any work

@@ -120,12 +120,14 @@ class GraspEvaluator:
         if not spec.get("mesh") or folder is None:
             raise DexfgError(f"record {record['key']!r}: instance {name!r} is not in category "
                              f"{self.syn.category.name!r} and the record names no object mesh")
-        if name not in self._targets:
-            obj = object_from_file(Path(folder) / spec["mesh"], self.syn.category.name, name=name)
+        path = (Path(folder) / spec["mesh"]).resolve()
+        key = str(path)  # two datasets may name their objects alike: each is its own file
+        if key not in self._targets:
+            obj = object_from_file(path, self.syn.category.name, name=key)
             if spec.get("shape_code") is not None:
-                self.syn.correspondence.remember_code(name, torch.tensor(spec["shape_code"], dtype=torch.float32))
-            self._targets[name] = self.syn.target_for(obj)
-        return self._targets[name]
+                self.syn.correspondence.remember_code(key, torch.tensor(spec["shape_code"], dtype=torch.float32))
+            self._targets[key] = self.syn.target_for(obj)
+        return self._targets[key]
 
     @torch.no_grad()
     def evaluate(self, record: dict) -> dict:
@@ -183,12 +185,13 @@ def _evaluate_in_worker(args):
 
 
 def evaluate_records(records: list[dict], cfg: EvalConfig = EvalConfig(), workers: int | None = None,
-                     done=None):
-    """Evaluate grasp records (any hands and categories) in ``workers`` processes; yields results
-    in completion order. ``done(result)`` is called for each as it arrives."""
+                     done=None, threads: int = 1):
+    """Evaluate grasp records (any hands and categories) in ``workers`` processes of ``threads``
+    torch threads each; yields results in completion order. ``done(result)`` is called for each
+    as it arrives."""
     workers = workers or max(1, min(os.cpu_count() or 1, len(records)))
     jobs = sorted(records, key=lambda r: (r["hand"], r["category"], r["key"]))
-    args = [(r["hand"], r["category"], cfg, r, 1) for r in jobs]
+    args = [(r["hand"], r["category"], cfg, r, threads) for r in jobs]
     if workers == 1:
         for a in args:
             res = _evaluate_in_worker(a)

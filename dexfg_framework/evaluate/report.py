@@ -67,9 +67,9 @@ def _cached_results(path: Path, config_hash: str) -> dict[str, dict]:
 
 
 def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | None = None,
-                      progress=None) -> list[dict]:
+                      progress=None, threads: int = 1) -> list[dict]:
     """Every record of the datasets evaluated in one pool of workers (cached results reused);
-    returns the results, each with its dataset's ``method``.
+    returns the results, each with its dataset's ``method``; ``threads``: torch threads per worker.
 
     ``folders``: dataset folders or open :class:`GraspDataset` s. The records are only read; each
     folder's ``evaluation.jsonl`` is appended to (never rewritten: results of other configs stay)
@@ -85,10 +85,10 @@ def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | No
             cached = _cached_results(ds.folder / EVAL_FILE, h)
             sets.append((ds.folder, method_label(ds.manifest), list(ds.records()), cached))
         todo = []
-        for k, (_, _, records, cached) in enumerate(sets):
+        for k, (folder, _, records, cached) in enumerate(sets):
             for r in records:
                 if r["key"] not in cached:
-                    todo.append(dict(r, _dataset=k, _folder=str(ds.folder)))
+                    todo.append(dict(r, _dataset=k, _folder=str(folder)))
         files = []
         for folder, *_ in sets:
             f = (folder / EVAL_FILE).open("ab")
@@ -108,7 +108,7 @@ def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | No
                 if progress:
                     progress(res)
 
-            for _ in evaluate_records(todo, cfg, workers, done):
+            for _ in evaluate_records(todo, cfg, workers, done, threads):
                 pass
         finally:
             for f in files:

@@ -77,13 +77,18 @@ def load_mesh_file(path: Path | str, scale: float = 1.0, where: str = "") -> tup
     if path.suffix.lower() not in MESH_SUFFIXES:
         raise SpecError(f"{pre}{path}: unsupported mesh format {path.suffix!r} (use {', '.join(MESH_SUFFIXES)})")
     try:
-        mesh = trimesh.load(str(path), force="mesh", process=True)
+        # geometry only: textures are never needed, and a missing texture image would print a traceback
+        # read unprocessed: trimesh's processing silently drops faces on NaN vertices (reported below)
+        mesh = trimesh.load(str(path), force="mesh", process=False, skip_materials=True)
     except Exception as e:
         raise SpecError(f"{pre}{path}: cannot read mesh: {type(e).__name__}: {e}") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise SpecError(f"{pre}{path}: the file holds no triangles")
-    if not np.isfinite(mesh.vertices).all():
-        raise SpecError(f"{pre}{path}: vertex coordinates contain NaN or infinity")
+    bad = np.flatnonzero(~np.isfinite(mesh.vertices).all(axis=1))
+    if len(bad):
+        raise SpecError(f"{pre}{path}: vertex {int(bad[0])} is {mesh.vertices[bad[0]].tolist()} (NaN or infinite; "
+                        f"{len(bad)} such vertices of {len(mesh.vertices)})")
+    mesh.process()
     mesh.apply_scale(scale)
     ext = float(mesh.extents.max())
     if ext > _MAX_EXTENT:
@@ -100,17 +105,35 @@ def load_mesh_file(path: Path | str, scale: float = 1.0, where: str = "") -> tup
         mesh = mesh.simplify_quadric_decimation(face_count=_MAX_FACES)
         warnings.append(f"{path.name}: {n} faces simplified to {len(mesh.faces)}")
     if not mesh.is_watertight:
-        mesh.merge_vertices()
-        trimesh.repair.fill_holes(mesh)
-        trimesh.repair.fix_normals(mesh)
-        if mesh.is_watertight:
-            warnings.append(f"{path.name}: was not watertight; holes filled")
-        else:
-            warnings.append(f"{path.name}: not watertight even after hole filling; inside/outside comes from "
-                            "the winding number, which tolerates small holes")
+        warnings.append(repair_mesh(mesh, path.name))
     for w in warnings:
         log.warning(w)
     return mesh, warnings
+
+
+def _open_edges(mesh: trimesh.Trimesh) -> int:
+    return len(trimesh.grouping.group_rows(mesh.edges_sorted, require_count=1))
+
+
+def repair_mesh(mesh: trimesh.Trimesh, name: str) -> str:
+    """Make a scanned mesh watertight in place, step by step, and say what each step did: merge
+    vertices split along UV / colour / normal seams (a scan's texture atlas cuts its surface into
+    patches whose shared vertices differ only in their texture coordinates), then fill the holes
+    left; what stays open is handled by the winding number (inside/outside tolerates small holes)."""
+    steps = [f"{_open_edges(mesh)} open edges"]
+    n = len(mesh.vertices)
+    mesh.merge_vertices(merge_tex=True, merge_norm=True)
+    if len(mesh.vertices) < n:
+        steps.append(f"{n - len(mesh.vertices)} vertices merged across seams ({_open_edges(mesh)} open edges left)")
+    if not mesh.is_watertight:
+        trimesh.repair.fill_holes(mesh)
+        steps.append(f"holes filled ({_open_edges(mesh)} open edges left)")
+    trimesh.repair.fix_normals(mesh)
+    done = "; ".join(steps)
+    if mesh.is_watertight:
+        return f"{name}: was not watertight ({done}): now watertight"
+    return (f"{name}: not watertight even after repair ({done}); inside/outside comes from the winding number, "
+            "which tolerates small holes")
 
 
 @dataclass

@@ -66,7 +66,7 @@ class Correspondence:
         """(latent,) the code of an ObjectMesh: its training code, or one inferred from its SDF."""
         if obj.name in self._codes:
             return self._codes[obj.name]
-        if obj.name in self.model.instances:
+        if obj.index >= 0 and obj.name in self.model.instances:  # a registered training instance, not a file of that name
             c = self.model.codes[self.model.instances.index(obj.name)].detach()
         else:
             c = self._inferred_code(obj)
@@ -74,17 +74,18 @@ class Correspondence:
         return c
 
     def _inferred_code(self, obj) -> torch.Tensor:
-        """Infer ``obj``'s code (deterministic under the seed), memoised on disk by the network's
-        weights and training settings, the mesh, the steps, the seed and the template instance
-        (DEXFG_CACHE/codes)."""
+        """Infer ``obj``'s code (deterministic under the seed), memoised on disk (DEXFG_CACHE/codes)
+        by the mesh's content and the model (its weights and training settings), the steps and the
+        seed: not by the object's name or category, so the same mesh under another category that
+        shares the model (an ``extends:`` package) is not inferred again. The template instance is
+        the model's own (instance 0 of the category it was trained on), so it is not in the key."""
 
         h = hashlib.sha256()
         for t in self.model.state_dict().values():
             h.update(t.detach().cpu().contiguous().numpy().tobytes())
-        meshes = [obj.mesh] + ([self.template.mesh] if self.template is not None else [])
         # the warp prior's settings are read from the file's metadata, not its tensors
-        key = content_key(meshes, f"{self.infer_steps},{self.seed},{self.template is not None},"
-                                  f"{trained_config(self.model)},v2", h)
+        key = content_key([obj.mesh], f"{self.infer_steps},{self.seed},{self.template is not None},"
+                                      f"{trained_config(self.model)},v3", h)
 
         def build():
             code = infer_code_for_mesh(self.model, obj, steps=self.infer_steps, seed=self.seed, template=self.template)

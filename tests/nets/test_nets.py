@@ -4,6 +4,7 @@ list`` and ``dexfg plan`` (its output read by ``dexfg dataset show`` and ``dexfg
 from __future__ import annotations
 
 import json
+import shutil
 from dataclasses import replace
 from pathlib import Path
 
@@ -302,6 +303,14 @@ def test_plan_writes_a_dataset_that_eval_reads(tiny_nets, mug_scan, tmp_path):
     assert ev.returncode == 0, ev.stderr
     res = json.loads((out2 / "evaluation.jsonl").read_text().splitlines()[0])
     assert res["instance"].startswith("completion-")
+    # evaluated in one run with another dataset, each record is scored on its own folder's mesh
+    out3 = tmp_path / "plan_bare_again"
+    shutil.copytree(out2, out3, ignore=shutil.ignore_patterns("evaluation.jsonl", "*.lock"))
+    ev = run_dexfg(["eval", str(out3), str(out), "--json", "--workers", "1", "--no-sim"])
+    assert ev.returncode == 0, ev.stderr
+    again = json.loads((out3 / "evaluation.jsonl").read_text().splitlines()[0])
+    for k in ("penetration_depth_cm", "eps_quality", "precision", "recall"):
+        assert again[k] == res[k], k
 
 
 def _cloud(tmp_path, name, points):

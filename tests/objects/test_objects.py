@@ -105,6 +105,44 @@ def test_holes_are_filled_or_reported_and_huge_meshes_simplified(tmp_path):
     assert len(mesh.faces) <= 60_000 and "simplified" in warnings[0]
 
 
+def _seam_split_cube(folder) -> None:
+    """A textured 4 cm cube as scanners write them: each side its own patch of the texture atlas,
+    so corners are split into vertices that differ only in their UVs; its texture image is missing."""
+    sides = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    corners = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float) * 0.04
+    lines = ["mtllib cube.mtl", "usemtl skin"]
+    for k, side in enumerate(sides):
+        lines += ["v %f %f %f" % tuple(corners[i]) for i in side]
+        lines += [f"vt {(k + u) / 6:f} {v:f}" for u, v in ((0, 0), (1, 0), (1, 1), (0, 1))]
+    for k in range(6):
+        a, b, c, d = (4 * k + j for j in (1, 2, 3, 4))
+        lines += [f"f {a}/{a} {b}/{b} {c}/{c}", f"f {a}/{a} {c}/{c} {d}/{d}"]
+    (folder / "cube.obj").write_text("\n".join(lines) + "\n")
+    (folder / "cube.mtl").write_text("newmtl skin\nmap_Kd texture_map.jpg\n")
+
+
+def test_a_seam_split_scan_is_merged_watertight_without_texture_noise(tmp_path, capfd):
+    _seam_split_cube(tmp_path)
+    raw = trimesh.load(tmp_path / "cube.obj", force="mesh", process=True)
+    assert not raw.is_watertight  # what trimesh alone makes of it
+    capfd.readouterr()
+    mesh, warnings = load_mesh_file(tmp_path / "cube.obj")
+    assert mesh.is_watertight and len(mesh.vertices) == 8
+    assert "16 vertices merged across seams" in warnings[0] and "now watertight" in warnings[0]
+    assert abs(mesh.volume - 0.04 ** 3) < 1e-9
+    assert "texture_map.jpg" not in capfd.readouterr().err
+
+
+def test_a_nan_vertex_is_named(tmp_path):
+    box = trimesh.creation.box(extents=(0.05, 0.05, 0.05))
+    v = box.vertices.copy()
+    v[5] = np.nan
+    (tmp_path / "nan.obj").write_text("".join(f"v {a} {b} {c}\n" for a, b, c in v)
+                                      + "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in box.faces))
+    with pytest.raises(SpecError, match=r"nan.obj: vertex \d+ is \[nan, nan, nan\]"):
+        load_mesh_file(tmp_path / "nan.obj")
+
+
 @requires_reference()
 @pytest.mark.reference
 def test_real_scans_from_the_reference_folder_load():

@@ -147,6 +147,32 @@ def test_correspondence_maps_the_template_onto_itself_and_diffuses_contact(tiny,
     assert (out.object_contact[~out.object_in_contact] == 0).all()
 
 
+def test_inferred_codes_are_cached_by_mesh_and_model_not_by_name(tiny, blocks, tmp_path, monkeypatch):
+    from dexfg_framework.objects.mesh import ObjectMesh, object_from_file
+    import dexfg_framework.shape.correspond as correspond
+
+    monkeypatch.setenv("DEXFG_CACHE", str(tmp_path / "cache"))
+    calls = []
+    real = correspond.infer_code_for_mesh
+    monkeypatch.setattr(correspond, "infer_code_for_mesh", lambda *a, **k: calls.append(1) or real(*a, **k))
+    model, _ = tiny
+    other = blocks.instance(1)
+    path = tmp_path / f"{blocks.instance_name(0)}.ply"  # a file named like the template instance...
+    other.mesh.export(path)  # ...holding another block
+    scan = object_from_file(path, blocks.name)
+    code = correspond.Correspondence(model, infer_steps=20, template=blocks.instance(0)).code(scan)
+    assert calls == [1]  # inferred: a file is never given a training code by its name
+    assert not torch.equal(code, model.codes[model.instances.index(blocks.instance_name(0))])
+    # the same mesh under another name and category, with the template as another package exported
+    # it (float32 coordinates): read from the cache
+    renamed = ObjectMesh("my_scan", scan.mesh.copy(), "another_category")
+    t = blocks.instance(0).mesh.copy()
+    t.vertices = t.vertices.astype(np.float32).astype(np.float64)
+    exported = ObjectMesh("template_copy", t, "another_category")
+    again = correspond.Correspondence(model, infer_steps=20, template=exported).code(renamed)
+    assert calls == [1] and torch.equal(again, code)
+
+
 def test_train_and_eval_commands(tmp_path, blocks, tiny):
     _, weights = tiny
     env = dict(os.environ, DEXFG_CATEGORY_PATH=str(BLOCKS))
