@@ -46,6 +46,27 @@ def add_threads(parser, per_worker: bool = False) -> None:
                               "jobs running, fewer is faster)"))
 
 
+def add_mesh_arguments(parser, many: bool = False, what: str = "carry the demonstration to") -> None:
+    """``--mesh FILE`` (``many``: several) and how the files are placed in the category frame."""
+    parser.add_argument("--mesh", nargs="+" if many else None, metavar="FILE",
+                        help=f"{what} {'these mesh files' if many else 'this mesh file'} (OBJ/STL/PLY/GLB/OFF, in the "
+                             "category frame after --mesh-scale, --mesh-rpy and --mesh-xyz)")
+    parser.add_argument("--mesh-scale", type=float_in(1e-6), default=1.0,
+                        help="file units to metres (0.001 for millimetres)")
+    parser.add_argument("--mesh-rpy", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("R", "P", "Y"),
+                        help="rotation of the file into the category frame, radians")
+    parser.add_argument("--mesh-xyz", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("X", "Y", "Z"),
+                        help="translation of the file into the category frame, metres (after the rotation)")
+
+
+def meshes_of(args, category: str) -> list:
+    """The ObjectMeshes of ``--mesh`` (each file checked: a clear error naming it)."""
+    from dexfg_framework.objects.mesh import mesh_instance
+
+    files = args.mesh if isinstance(args.mesh, list) else [args.mesh] if args.mesh else []
+    return [mesh_instance(f, category, args.mesh_scale, tuple(args.mesh_xyz), tuple(args.mesh_rpy)) for f in files]
+
+
 def apply_threads(args) -> None:
     """Use ``args.threads`` torch threads in this process, when given."""
     if getattr(args, "threads", None):

@@ -4,7 +4,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from dexfg_framework.cli.common import add_threads, apply_threads
+from dexfg_framework.cli.common import add_mesh_arguments, add_threads, apply_threads, meshes_of
 
 
 def add_parser(sub) -> None:
@@ -15,13 +15,7 @@ def add_parser(sub) -> None:
     c.add_argument("--instance", help="carry the contact to this instance by contact diffusion (default: the "
                                       "demonstration's own)")
     c.add_argument("--demo", help="a demonstration file instead of the category's")
-    c.add_argument("--mesh", help="carry the contact to this mesh file (in the category frame after "
-                                  "--mesh-scale, --mesh-rpy and --mesh-xyz) by contact diffusion")
-    c.add_argument("--mesh-scale", type=float, default=1.0, help="file units to metres (0.001 for mm)")
-    c.add_argument("--mesh-rpy", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("R", "P", "Y"),
-                   help="rotation of the file into the category frame, radians")
-    c.add_argument("--mesh-xyz", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("X", "Y", "Z"),
-                   help="translation of the file into the category frame, metres (after the rotation)")
+    add_mesh_arguments(c, what="carry the contact by contact diffusion to")
     c.add_argument("--out", help="PNG to write")
     c.add_argument("--save", help="write the contact maps to this .npz")
     c.add_argument("--json", action="store_true", help="print the per-segment counts as JSON")
@@ -76,13 +70,11 @@ def cmd_contact(args) -> int:
     if args.instance is not None and args.mesh:
         raise DexfgError("give --instance or --mesh, not both")
     if args.mesh or (args.instance is not None and demo.category.index_of(args.instance) != demo.object.index):
-        from dexfg_framework.objects.mesh import object_from_file
         from dexfg_framework.shape.correspond import Correspondence, diffuse_contact
 
         corr = Correspondence.for_category(demo.category)
         if args.mesh:
-            obj = object_from_file(args.mesh, demo.category.name, args.mesh_scale, tuple(args.mesh_xyz),
-                                   tuple(args.mesh_rpy))
+            obj = meshes_of(args, demo.category.name)[0]
         else:
             obj = demo.category.instance(args.instance)
         maps = diffuse_contact(maps, demo.object, obj, corr, n_points=args.points)

@@ -6,7 +6,7 @@ import shlex
 import sys
 from pathlib import Path
 
-from dexfg_framework.cli.common import add_threads, apply_threads
+from dexfg_framework.cli.common import add_mesh_arguments, add_threads, apply_threads, meshes_of
 
 
 def add_parser(sub):
@@ -43,6 +43,12 @@ def add_parser(sub):
     e.add_argument("--json", action="store_true")
     add_threads(e)
     e.set_defaults(func=cmd_eval)
+    m = cs.add_parser("map", help="carry the category template's keypoints onto a mesh file (its code is inferred)")
+    m.add_argument("--category", required=True)
+    add_mesh_arguments(m, what="map onto")
+    m.add_argument("--json", action="store_true")
+    add_threads(m)
+    m.set_defaults(func=cmd_map)
     return ts
 
 
@@ -119,4 +125,34 @@ def cmd_eval(args) -> int:
     print(f"  {'registration alone':<28}{rb['pck_0.01']:>10.3f}{rb['pck_0.02']:>10.3f}")
     for k, v in res["per_keypoint"].items():
         print(f"  {k:<28}mean error {v:.4f} of the diagonal")
+    return 0
+
+
+def cmd_map(args) -> int:
+    import numpy as np
+
+    from dexfg_framework.cli.common import registry
+    from dexfg_framework.errors import DexfgError
+    from dexfg_framework.shape.correspond import Correspondence
+
+    apply_threads(args)
+    if not args.mesh:
+        raise DexfgError("give --mesh FILE: the mesh to map the template's keypoints onto")
+    cat = registry("categories").category(args.category)
+    obj = meshes_of(args, cat.name)[0]
+    corr = Correspondence.for_category(cat)
+    src = cat.instance(0)
+    names = [k for k in cat.spec.keypoints if k in src.keypoints]
+    mapped = corr.map_points(src, np.stack([src.keypoints[k] for k in names]), obj) if names else np.zeros((0, 3))
+    res = {"category": cat.name, "mesh": obj.source["source"], "object": obj.name, "sha256": obj.source["sha256"],
+           "extents_m": [round(float(v), 5) for v in obj.mesh.extents], "template": src.name,
+           "code_norm": round(float(corr.code(obj).norm()), 4),
+           "keypoints": {k: [round(float(v), 5) for v in p] for k, p in zip(names, mapped)}}
+    if args.json:
+        print(json.dumps(res, indent=2))
+        return 0
+    print(f"{obj.name} ({res['mesh']}): {len(names)} keypoints of {src.name} carried onto it "
+          f"(shape code norm {res['code_norm']})")
+    for k, p in res["keypoints"].items():
+        print(f"  {k:<24}{p}")
     return 0

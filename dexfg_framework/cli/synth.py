@@ -5,7 +5,7 @@ import json
 import sys
 from typing import Any
 
-from dexfg_framework.cli.common import add_threads, apply_threads
+from dexfg_framework.cli.common import add_mesh_arguments, add_threads, apply_threads, meshes_of
 
 
 def add_parser(sub) -> None:
@@ -16,6 +16,7 @@ def add_parser(sub) -> None:
     s.add_argument("--category", required=True)
     s.add_argument("--instances", nargs="+", help="instance names or indices (default: all)")
     s.add_argument("--objects", type=int_at_least(1), help="the first N instances")
+    add_mesh_arguments(s, many=True, what="also (or, without --instances/--objects, only) synthesise on")
     s.add_argument("--seeds", type=int_at_least(1), default=None, help="grasps optimised together per object (default 5)")
     s.add_argument("--steps", type=int_at_least(0), default=None, help="optimisation steps (default 200)")
     s.add_argument("--planner", default=None,
@@ -67,6 +68,7 @@ def cmd_synth(args) -> int:
         if args.planner:
             reg.planner(args.planner)
         idx = instance_list(cat, args.instances, args.objects)
+        meshes = meshes_of(args, cat.name)
     except BaseException:
         lock.abandon()
         raise
@@ -82,7 +84,7 @@ def cmd_synth(args) -> int:
         bar["b"].refresh()
 
     ds = synthesize(args.hand, cat.name, args.out, idx, cfg, render=args.render, registry=reg, progress=progress,
-                    lock=lock, device=device)
+                    lock=lock, device=device, meshes=meshes)
     if bar["b"] is not None:
         bar["b"].close()
     s = ds.summary()

@@ -155,6 +155,8 @@ class ObjectMesh:
     params: dict[str, float] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
     scale: float = 1.0
+    #: where a mesh given as a file came from (see :func:`mesh_instance`); empty for registered instances
+    source: dict = field(default_factory=dict)
     _samples: dict = field(default_factory=dict, repr=False)
     _grids: dict = field(default_factory=dict, repr=False)
 
@@ -234,3 +236,19 @@ def object_from_file(path: Path | str, category: str = "", scale: float = 1.0,
     T[:3, 3] = xyz
     mesh.apply_transform(T)
     return ObjectMesh(name or Path(path).stem, mesh, category, -1, warnings=warnings)
+
+
+def mesh_instance(path: Path | str, category: str, scale: float = 1.0,
+                  xyz: tuple[float, float, float] = (0.0, 0.0, 0.0),
+                  rpy: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> ObjectMesh:
+    """A user's mesh file as an object of ``category`` (placed by :func:`object_from_file`), named
+    ``<file stem>-<8 hex digits>`` from the file's content and the placement, so an edited file or
+    another placement is another object (never a registered instance, never a stale record).
+    ``source`` keeps the file's path and SHA-256 and the placement."""
+    obj = object_from_file(path, category, scale, xyz, rpy)  # checks the file (clear errors) first
+    digest = hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    placement = {"file_scale": float(scale), "xyz": [float(v) for v in xyz], "rpy": [float(v) for v in rpy]}
+    tag = hashlib.sha256((digest + repr(sorted(placement.items()))).encode()).hexdigest()[:8]
+    obj.name = f"{Path(path).stem}-{tag}"
+    obj.source = {"source": str(Path(path).resolve()), "sha256": digest, **placement}
+    return obj

@@ -18,12 +18,14 @@ from typing import Any, Callable, Literal, TYPE_CHECKING
 import torch
 
 from dexfg_framework import __version__
+from dexfg_framework.atomic import atomic_path
 from dexfg_framework.contact.demo import load_demo
 from dexfg_framework.contact.extract import extract_contact
 from dexfg_framework.contact.posed_hand import PosedHand
 from dexfg_framework.contact.render import render_grasp_views
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.geometry.transforms import matrix_to_quaternion
+from dexfg_framework.objects.mesh import ObjectMesh
 from dexfg_framework.optim.losses import LossWeights, grasp_losses
 from dexfg_framework.optim.optimize import OptimConfig
 from dexfg_framework.optim.target import make_target
@@ -38,7 +40,6 @@ from dexfg_framework.synth.dataset import GraspDataset, WriterLock, check_output
 if TYPE_CHECKING:
     from dexfg_framework.contact.extract import ContactMaps
     from dexfg_framework.objects.category import Category
-    from dexfg_framework.objects.mesh import ObjectMesh
     from dexfg_framework.registry.manager import Registry
 
 Init = Literal["mapping", "mean", "direct", "fingertip"]
@@ -160,9 +161,11 @@ class Synthesizer:
         return [name] if self.cfg.grasps == 1 else [f"{name}#{k}" for k in range(self.cfg.grasps)]
 
     def synthesize_object(self, instance, render: str | Path | None = None) -> list[dict]:
-        """``config.grasps`` grasp records for an instance, best first (``render``: PNG of the best)."""
+        """``config.grasps`` grasp records for an instance (index, name, or an :class:`ObjectMesh`
+        from a file, see :func:`~dexfg_framework.objects.mesh.mesh_instance`), best first
+        (``render``: PNG of the best)."""
         t0 = time.perf_counter()
-        obj = self.category.instance(instance)
+        obj = instance if isinstance(instance, ObjectMesh) else self.category.instance(instance)
         maps = self.contact_for(obj)
         t_contact = time.perf_counter()
         q0, map_info = self.initial_grasp()
@@ -184,6 +187,9 @@ class Synthesizer:
                 "category": self.category.name, "instance": obj.name, "instance_index": obj.index,
                 "scale": self.scale, "demo": self.demo.path.name, "finger_map": self.finger_map,
                 "planner": self.cfg.planner, "mapping": map_info, "demo_wrist": pose_record(W0)}
+        if obj.index < 0:  # a mesh file: the dataset keeps a copy (evaluated from it) and the code it was given
+            base["object"] = {"mesh": object_file(obj.name), **obj.source,
+                              "shape_code": [float(x) for x in self.correspondence.code(obj)]}
         records = []
         t_refine = 0.0
         for k, (key, g) in enumerate(zip(self.record_keys(obj.name), planned)):
@@ -226,6 +232,11 @@ class Synthesizer:
         return records
 
 
+def object_file(name: str) -> str:
+    """Where a dataset keeps the mesh of an object given as a file (relative to the dataset folder)."""
+    return f"objects/{name}.ply"
+
+
 def resolve_device(device: str | torch.device) -> torch.device:
     """``cpu``, ``cuda`` or ``cuda:N`` as a torch device; a clear error when it is not there."""
     try:
@@ -246,8 +257,10 @@ def resolve_device(device: str | torch.device) -> torch.device:
 def synthesize(hand: str, category: str, out: str | Path, instances: list | None = None,
                config: SynthConfig = SynthConfig(), render: bool = False, registry: Registry | None = None,
                progress: Callable[[int, int, str], None] | None = None, lock=None,
-               device: str | torch.device = "cpu"):
-    """Synthesise grasps for ``instances`` (default: every instance) into the dataset ``out``.
+               device: str | torch.device = "cpu", meshes: list[ObjectMesh] | None = None):
+    """Synthesise grasps for ``instances`` (default: every instance, or none when ``meshes`` are
+    given) and ``meshes`` (objects from files, :func:`~dexfg_framework.objects.mesh.mesh_instance`:
+    each copied into the dataset's ``objects/``) into the dataset ``out``.
 
     ``out`` is checked and its writer lock taken before any setup work (a second writer, a file, an
     uncreatable path or another run's dataset is refused at once; ``lock``: a
@@ -261,23 +274,33 @@ def synthesize(hand: str, category: str, out: str | Path, instances: list | None
     try:
         syn = Synthesizer(hand, category, config, registry, device)
         cat = syn.category
-        idx = list(range(cat.n_instances)) if instances is None else [cat.index_of(i) for i in instances]
-        names = [cat.instance_name(i) for i in idx]
+        meshes = list(meshes or [])
+        if instances is None:
+            idx = [] if meshes else list(range(cat.n_instances))
+        else:
+            idx = [cat.index_of(i) for i in instances]
+        items: list = [(i, cat.instance_name(i)) for i in idx] + [(m, m.name) for m in meshes]
+        names = [n for _, n in items]
         manifest = {"framework_version": __version__, "hand": syn.model.name,
                     "hand_spec_hash": syn.model.description.spec_hash(), "category": cat.name,
                     "config_hash": config.hash(), "config": config.as_dict(), "seed": config.seed,
                     "instances": names, "demo": str(syn.demo.path.name)}
+        if meshes:
+            manifest["meshes"] = [{"name": m.name, **m.source} for m in meshes]
         ds = GraspDataset.create_or_resume(out, manifest, {"hand": hand, "category": category, **config.as_dict()},
                                            lock=lock)
     except BaseException:
         lock.abandon()
         raise
     with ds:
-        todo = [(i, n) for i, n in zip(idx, names) if not all(key in ds for key in syn.record_keys(n))]
+        todo = [(i, n) for i, n in items if not all(key in ds for key in syn.record_keys(n))]
         for k, (i, name) in enumerate(todo):
             if progress:
                 progress(k, len(todo), name)
             png = Path(out) / "renders" / f"{name}.png" if render else None
+            if isinstance(i, ObjectMesh):  # the copy first: a record never names a mesh that is not there
+                with atomic_path(Path(out) / object_file(name), ".ply") as tmp:
+                    i.mesh.export(tmp)
             for record in syn.synthesize_object(i, render=png):
                 if record["key"] not in ds:  # a run killed between an object's records: add the missing ones
                     ds.append(record)

@@ -1,0 +1,78 @@
+"""Synthesis and evaluation on a user's own mesh files (``dexfg synth --mesh``): written as a normal
+dataset with a copy of the mesh, evaluated unchanged, resumed without duplicates, bad files refused."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from support import run_dexfg
+from dexfg_framework.objects.mesh import load_mesh_file
+from dexfg_framework.registry import get_registry
+
+TINY = ["--hand", "parallel_gripper", "--category", "mug", "--steps", "4", "--seeds", "2", "--no-refine",
+        "--threads", "1"]
+
+
+@pytest.fixture(scope="module")
+def mug_file(tmp_path_factory):
+    """A held-out mug as a user's file: no keypoints, no regions, not a registered instance."""
+    cat = get_registry(load_entrypoints=False).category("mug")
+    path = tmp_path_factory.mktemp("meshes") / "my_mug.ply"
+    cat.instance(cat.test_indices[-1]).mesh.export(path)
+    return path
+
+
+def _records(folder):
+    return [json.loads(x) for x in (folder / "shards" / "shard-00000.jsonl").read_text().splitlines()]
+
+
+def test_synth_on_a_mesh_file_writes_a_dataset_that_eval_reads(mug_file, tmp_path):
+    out = tmp_path / "ds"
+    r = run_dexfg(["synth", *TINY, "--mesh", str(mug_file), "--out", str(out)])
+    assert r.returncode == 0, r.stderr
+    (rec,) = _records(out)
+    assert rec["instance"].startswith("my_mug-") and rec["instance_index"] == -1
+    obj = rec["object"]
+    assert obj["source"] == str(mug_file.resolve()) and len(obj["sha256"]) == 64 and len(obj["shape_code"]) > 0
+    copy, _ = load_mesh_file(out / obj["mesh"])  # the dataset holds the mesh it was made on
+    assert np.allclose(copy.bounds, load_mesh_file(mug_file)[0].bounds, atol=1e-6)
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["instances"] == [rec["instance"]] and manifest["meshes"][0]["sha256"] == obj["sha256"]
+    ev = run_dexfg(["eval", str(out), "--json", "--workers", "1", "--no-sim"])
+    assert ev.returncode == 0, ev.stderr
+    res = json.loads((out / "evaluation.jsonl").read_text().splitlines()[0])
+    assert res["instance"] == rec["instance"] and res["recall"] is not None
+    # again into the same folder, with a registered instance beside it: the mesh is not done twice
+    r = run_dexfg(["synth", *TINY, "--mesh", str(mug_file), "--instances", "0", "--out", str(out)])
+    assert r.returncode == 0, r.stderr
+    assert sorted(x["instance"] for x in _records(out)) == sorted([rec["instance"], "mug_000"])
+    # the same file placed otherwise is another object
+    r = run_dexfg(["synth", *TINY, "--mesh", str(mug_file), "--mesh-rpy", "0", "0", "0.5", "--out", str(out)])
+    assert r.returncode == 0, r.stderr
+    assert len({x["instance"] for x in _records(out)}) == 3
+
+
+def test_bad_mesh_files_are_refused_before_anything_is_written(mug_file, tmp_path):
+    missing = run_dexfg(["synth", *TINY, "--mesh", str(tmp_path / "nope.ply"), "--out", str(tmp_path / "a")])
+    assert missing.returncode == 2 and "nope.ply" in missing.stderr and "not found" in missing.stderr
+    assert "Traceback" not in missing.stderr and not (tmp_path / "a").exists()
+    mm = tmp_path / "mug_mm.ply"
+    load_mesh_file(mug_file)[0].apply_scale(1000.0).export(mm)
+    r = run_dexfg(["synth", *TINY, "--mesh", str(mm), "--out", str(tmp_path / "b")])
+    assert r.returncode == 2 and "mug_mm.ply" in r.stderr and "millimetres" in r.stderr
+    assert not (tmp_path / "b").exists()
+    r = run_dexfg(["synth", *TINY, "--mesh", str(mm), "--mesh-scale", "0.001", "--out", str(tmp_path / "c")])
+    assert r.returncode == 0, r.stderr
+
+
+def test_correspond_map_carries_the_keypoints_onto_a_mesh_file(mug_file):
+    cat = get_registry(load_entrypoints=False).category("mug")
+    truth = cat.instance(cat.test_indices[-1])
+    r = run_dexfg(["correspond", "map", "--category", "mug", "--mesh", str(mug_file), "--json", "--threads", "1"])
+    assert r.returncode == 0, r.stderr
+    res = json.loads(r.stdout)
+    assert res["object"].startswith("my_mug-") and set(res["keypoints"]) == set(truth.keypoints)
+    err = [np.linalg.norm(np.array(p) - truth.keypoints[k]) for k, p in res["keypoints"].items()]
+    assert np.median(err) < 0.02 * truth.diagonal  # PCK@0.02 for most of them
