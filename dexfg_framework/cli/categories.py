@@ -1,9 +1,9 @@
-"""``dexfg categories list | show | check``."""
+"""``dexfg categories list | show | check | align``."""
 from __future__ import annotations
 
 import json
 
-from dexfg_framework.cli.common import registry, report_check
+from dexfg_framework.cli.common import add_threads, apply_threads, registry, report_check
 
 
 def add_parser(sub) -> None:
@@ -18,6 +18,15 @@ def add_parser(sub) -> None:
     sh.add_argument("--render", metavar="PNG", help="also render an instance (see --instance)")
     sh.add_argument("--instance", default="0")
     sh.set_defaults(func=cmd_show)
+    al = cs.add_parser("align", help="bring a mesh file into a category's frame (unit, rotation, position found "
+                                     "by the category's shape model) and write it")
+    al.add_argument("file", help="a mesh file (OBJ/STL/PLY/GLB/OFF) in any pose, in m, mm, cm or inches")
+    al.add_argument("--category", required=True)
+    al.add_argument("--out", required=True, help="the placed mesh (.ply, .obj, .stl)")
+    al.add_argument("--render", metavar="PNG", help="also a picture of it over the category template")
+    al.add_argument("--json", action="store_true")
+    add_threads(al)
+    al.set_defaults(func=cmd_align)
     ck = cs.add_parser("check", help="validate a category folder (and build every instance)")
     ck.add_argument("path")
     ck.set_defaults(func=cmd_check)
@@ -112,3 +121,40 @@ def cmd_check(args) -> int:
     from dexfg_framework.registry.category_checks import check_category
 
     return report_check(args.path, check_category(args.path, get_registry()))
+
+
+def cmd_align(args) -> int:
+    from pathlib import Path
+
+    from dexfg_framework.atomic import atomic_path
+    from dexfg_framework.errors import DexfgError
+    from dexfg_framework.shape.canonicalise import auto_mesh_instance
+    from dexfg_framework.shape.render import render_alignment
+
+    apply_threads(args)
+    out = Path(args.out)
+    if out.suffix.lower() not in (".ply", ".obj", ".stl"):
+        raise DexfgError(f"--out {out}: name the placed mesh *.ply, *.obj or *.stl")
+    if args.render and not args.render.lower().endswith(".png"):
+        raise DexfgError(f"--render {args.render!r}: name the picture *.png")
+    cat = _registry().category(args.category)
+    obj, found = auto_mesh_instance(args.file, cat)
+    with atomic_path(out, out.suffix) as tmp:
+        obj.mesh.export(tmp)
+    found = {"file": args.file, "out": str(out), "object": obj.name, **found}
+    if args.render:
+        p = found["placement"]
+        render_alignment(obj.mesh, cat.instance(0).mesh, args.render,
+                         title=f"{Path(args.file).name} in the {cat.name} frame (blue) over {cat.instance(0).name} "
+                               f"(orange): unit {found['unit']}, residual {p['residual_mm']} mm")
+        found["render"] = args.render
+    if args.json:
+        print(json.dumps(found, indent=2))
+        return 0
+    p = found["placement"]
+    print(f"{args.file} -> {out}: unit {found['unit']}, scale {p['scale']}, rpy {p['rpy']} rad, xyz {p['xyz']} m; "
+          f"signed-distance residual {p['residual_mm']} mm over {found['starts']} starts")
+    r = found.get("runner_up")
+    if r:
+        print(f"  runner-up: residual {r['residual_mm']} mm, {r['angle_to_best_deg']} deg away")
+    return 0

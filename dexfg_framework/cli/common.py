@@ -47,24 +47,46 @@ def add_threads(parser, per_worker: bool = False) -> None:
 
 
 def add_mesh_arguments(parser, many: bool = False, what: str = "carry the demonstration to") -> None:
-    """``--mesh FILE`` (``many``: several) and how the files are placed in the category frame."""
+    """``--mesh FILE`` (``many``: several) and how the files are placed in the category frame:
+    found by the category's shape model unless --mesh-scale/--mesh-rpy/--mesh-xyz say."""
     parser.add_argument("--mesh", nargs="+" if many else None, metavar="FILE",
-                        help=f"{what} {'these mesh files' if many else 'this mesh file'} (OBJ/STL/PLY/GLB/OFF, in the "
-                             "category frame after --mesh-scale, --mesh-rpy and --mesh-xyz)")
-    parser.add_argument("--mesh-scale", type=float_in(1e-6), default=1.0,
-                        help="file units to metres (0.001 for millimetres)")
-    parser.add_argument("--mesh-rpy", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("R", "P", "Y"),
+                        help=f"{what} {'these mesh files' if many else 'this mesh file'} (OBJ/STL/PLY/GLB/OFF); "
+                             "placed in the category frame automatically (unit, rotation, position found by the "
+                             "shape model, see `dexfg categories align`) unless --mesh-scale/--mesh-rpy/--mesh-xyz "
+                             "are given")
+    parser.add_argument("--mesh-scale", type=float_in(1e-6), default=None,
+                        help="file units to metres (0.001 for millimetres); with --mesh-rpy/--mesh-xyz: the file "
+                             "is placed as given, not automatically")
+    parser.add_argument("--mesh-rpy", type=float, nargs=3, default=None, metavar=("R", "P", "Y"),
                         help="rotation of the file into the category frame, radians")
-    parser.add_argument("--mesh-xyz", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("X", "Y", "Z"),
+    parser.add_argument("--mesh-xyz", type=float, nargs=3, default=None, metavar=("X", "Y", "Z"),
                         help="translation of the file into the category frame, metres (after the rotation)")
 
 
-def meshes_of(args, category: str) -> list:
-    """The ObjectMeshes of ``--mesh`` (each file checked: a clear error naming it)."""
+def meshes_of(args, category) -> list:
+    """The ObjectMeshes of ``--mesh`` in ``category`` (a Category): placed as given when any of
+    --mesh-scale/--mesh-rpy/--mesh-xyz is, else automatically (what was found goes to stderr).
+    Each file is checked: a clear error naming it."""
     from dexfg_framework.objects.mesh import mesh_instance
+    from dexfg_framework.shape.canonicalise import auto_mesh_instance
 
     files = args.mesh if isinstance(args.mesh, list) else [args.mesh] if args.mesh else []
-    return [mesh_instance(f, category, args.mesh_scale, tuple(args.mesh_xyz), tuple(args.mesh_rpy)) for f in files]
+    given = args.mesh_scale is not None or args.mesh_rpy is not None or args.mesh_xyz is not None
+    out = []
+    for f in files:
+        if given:
+            out.append(mesh_instance(f, category.name, args.mesh_scale or 1.0, tuple(args.mesh_xyz or (0, 0, 0)),
+                                     tuple(args.mesh_rpy or (0, 0, 0))))
+            continue
+        obj, found = auto_mesh_instance(f, category)
+        p = found["placement"]
+        runner = found.get("runner_up")
+        print(f"dexfg: {f}: placed in the {category.name} frame automatically: unit {found['unit']}, rpy "
+              f"{p['rpy']}, xyz {p['xyz']}, residual {p['residual_mm']} mm"
+              + (f" (runner-up {runner['residual_mm']} mm, {runner['angle_to_best_deg']} deg away)" if runner else "")
+              + "; give --mesh-rpy/--mesh-xyz/--mesh-scale to place it yourself", file=sys.stderr)
+        out.append(obj)
+    return out
 
 
 def apply_threads(args) -> None:

@@ -74,7 +74,7 @@ def cmd_contact(args) -> int:
 
         corr = Correspondence.for_category(demo.category)
         if args.mesh:
-            obj = meshes_of(args, demo.category.name)[0]
+            obj = meshes_of(args, demo.category)[0]
         else:
             obj = demo.category.instance(args.instance)
         maps = diffuse_contact(maps, demo.object, obj, corr, n_points=args.points)

@@ -139,7 +139,7 @@ def cmd_map(args) -> int:
     if not args.mesh:
         raise DexfgError("give --mesh FILE: the mesh to map the template's keypoints onto")
     cat = registry("categories").category(args.category)
-    obj = meshes_of(args, cat.name)[0]
+    obj = meshes_of(args, cat)[0]
     corr = Correspondence.for_category(cat)
     src = cat.instance(0)
     names = [k for k in cat.spec.keypoints if k in src.keypoints]

@@ -68,7 +68,7 @@ def cmd_synth(args) -> int:
         if args.planner:
             reg.planner(args.planner)
         idx = instance_list(cat, args.instances, args.objects)
-        meshes = meshes_of(args, cat.name)
+        meshes = meshes_of(args, cat)
     except BaseException:
         lock.abandon()
         raise

@@ -62,13 +62,16 @@ def cached_arrays(kind: str, key: str, build) -> dict[str, np.ndarray]:
     return arrays
 
 
-def load_mesh_file(path: Path | str, scale: float = 1.0, where: str = "") -> tuple[trimesh.Trimesh, list[str]]:
+def load_mesh_file(path: Path | str, scale: float = 1.0, where: str = "", check_size: bool = True
+                   ) -> tuple[trimesh.Trimesh, list[str]]:
     """Read a mesh file and check it. Returns (mesh, warnings); raises SpecError naming the file.
 
     Args:
         path: OBJ / STL / PLY / GLB / OFF file.
         scale: factor applied to the coordinates (e.g. 0.001 for a file in millimetres).
         where: prefix for messages (the category file and field that named this mesh).
+        check_size: refuse a mesh too large or small to grasp (off for a caller that finds the unit
+            itself and checks with :func:`check_extent` after).
     """
     path = Path(path)
     pre = f"{where}: " if where else ""
@@ -90,15 +93,8 @@ def load_mesh_file(path: Path | str, scale: float = 1.0, where: str = "") -> tup
                         f"{len(bad)} such vertices of {len(mesh.vertices)})")
     mesh.process()
     mesh.apply_scale(scale)
-    ext = float(mesh.extents.max())
-    if ext > _MAX_EXTENT:
-        hint = " It looks like millimetres: set scale: 0.001." if 5.0 < ext < 2000.0 else ""
-        raise SpecError(f"{pre}{path}: the mesh is {ext:.4g} m across after scale {scale:g}, too large for a "
-                        f"graspable object (at most {_MAX_EXTENT} m).{hint}")
-    if ext < _MIN_EXTENT:
-        hint = " It looks like it was scaled twice, or is in kilometres." if ext > 1e-6 else ""
-        raise SpecError(f"{pre}{path}: the mesh is {ext:.3g} m across after scale {scale:g}, too small for a "
-                        f"graspable object (at least {_MIN_EXTENT} m).{hint}")
+    if check_size:
+        check_extent(mesh, path, f"scale {scale:g}", pre)
     warnings: list[str] = []
     if len(mesh.faces) > _MAX_FACES:
         n = len(mesh.faces)
@@ -109,6 +105,20 @@ def load_mesh_file(path: Path | str, scale: float = 1.0, where: str = "") -> tup
     for w in warnings:
         log.warning(w)
     return mesh, warnings
+
+
+def check_extent(mesh: trimesh.Trimesh, path: Path | str, after: str, pre: str = "") -> None:
+    """Refuse a mesh (metres) too large or too small for a graspable object, naming ``path`` and
+    what was applied to it (``after``, e.g. "scale 1")."""
+    ext = float(mesh.extents.max())
+    if ext > _MAX_EXTENT:
+        hint = " It looks like millimetres: set scale: 0.001." if 5.0 < ext < 2000.0 else ""
+        raise SpecError(f"{pre}{path}: the mesh is {ext:.4g} m across after {after}, too large for a "
+                        f"graspable object (at most {_MAX_EXTENT} m).{hint}")
+    if ext < _MIN_EXTENT:
+        hint = " It looks like it was scaled twice, or is in kilometres." if ext > 1e-6 else ""
+        raise SpecError(f"{pre}{path}: the mesh is {ext:.3g} m across after {after}, too small for a "
+                        f"graspable object (at least {_MIN_EXTENT} m).{hint}")
 
 
 def _open_edges(mesh: trimesh.Trimesh) -> int:
@@ -246,8 +256,14 @@ def mesh_instance(path: Path | str, category: str, scale: float = 1.0,
     another placement is another object (never a registered instance, never a stale record).
     ``source`` keeps the file's path and SHA-256 and the placement."""
     obj = object_from_file(path, category, scale, xyz, rpy)  # checks the file (clear errors) first
+    return name_file_object(obj, path, {"placement": "given", "file_scale": float(scale),
+                                        "xyz": [float(v) for v in xyz], "rpy": [float(v) for v in rpy]})
+
+
+def name_file_object(obj: ObjectMesh, path: Path | str, placement: dict) -> ObjectMesh:
+    """Name ``obj`` (made from the file ``path`` by ``placement``) by the file's content and the
+    placement, and keep both in ``obj.source``."""
     digest = hashlib.sha256(Path(path).read_bytes()).hexdigest()
-    placement = {"file_scale": float(scale), "xyz": [float(v) for v in xyz], "rpy": [float(v) for v in rpy]}
     tag = hashlib.sha256((digest + repr(sorted(placement.items()))).encode()).hexdigest()[:8]
     obj.name = f"{Path(path).stem}-{tag}"
     obj.source = {"source": str(Path(path).resolve()), "sha256": digest, **placement}

@@ -42,3 +42,27 @@ def render_completion(points: np.ndarray, completed: trimesh.Trimesh, truth: tri
     fig.suptitle(title, fontsize=10, y=0.99)
     fig.subplots_adjust(left=0, right=1, top=0.84, bottom=0.02, wspace=0)
     return save_figure(fig, out, dpi=100)
+
+
+def render_alignment(placed: trimesh.Trimesh, template: trimesh.Trimesh, out: str | Path, title: str = "",
+                     size: float = 3.0) -> Path:
+    """A mesh placed in its category frame (blue) over the category template (orange), seen from the
+    front (-y), the side (+x) and above, with the frame's axes (x red, y green, z blue)."""
+    import matplotlib  # lazy: plotting, only when a picture is asked for
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # lazy: plotting, only when a picture is asked for
+
+    a, b = mesh_triangles(placed, edge=0.01), mesh_triangles(template, edge=0.01)
+    tris = np.concatenate([a, b])
+    cols = np.concatenate([np.tile(_COMPLETION, (len(a), 1)), np.tile(_TRUTH, (len(b), 1))])
+    centre, half = bounds(tris, 1.1)
+    fig = plt.figure(figsize=(3 * size, size + 0.4), dpi=100)
+    for k, (label, elev, azim) in enumerate((("front (-y)", 10.0, -90.0), ("side (+x)", 10.0, 0.0),
+                                             ("above (+z)", 89.0, -90.0))):
+        ax = panel(fig, k, 3, label, elev, azim, tris, cols, centre, half, alpha=0.45)
+        for axis, colour in zip(np.eye(3), ("r", "g", "b")):
+            ax.plot(*np.stack([np.zeros(3), axis * half * 0.8]).T, c=colour, lw=1.5)
+    fig.suptitle(title, fontsize=10, y=0.99)
+    fig.subplots_adjust(left=0, right=1, top=0.84, bottom=0.02, wspace=0)
+    return save_figure(fig, out, dpi=100)

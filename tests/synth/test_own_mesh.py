@@ -36,8 +36,10 @@ def test_synth_on_a_mesh_file_writes_a_dataset_that_eval_reads(mug_file, tmp_pat
     assert rec["instance"].startswith("my_mug-") and rec["instance_index"] == -1
     obj = rec["object"]
     assert obj["source"] == str(mug_file.resolve()) and len(obj["sha256"]) == 64 and len(obj["shape_code"]) > 0
+    # no placement given: found automatically; the file is already in the mug frame, so it stays
+    assert obj["placement"] == "auto" and obj["unit"] == "m" and "placed in the mug frame automatically" in r.stderr
     copy, _ = load_mesh_file(out / obj["mesh"])  # the dataset holds the mesh it was made on
-    assert np.allclose(copy.bounds, load_mesh_file(mug_file)[0].bounds, atol=1e-6)
+    assert np.allclose(copy.bounds, load_mesh_file(mug_file)[0].bounds, atol=0.004)
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["instances"] == [rec["instance"]] and manifest["meshes"][0]["sha256"] == obj["sha256"]
     ev = run_dexfg(["eval", str(out), "--json", "--workers", "1", "--no-sim"])
@@ -60,11 +62,14 @@ def test_bad_mesh_files_are_refused_before_anything_is_written(mug_file, tmp_pat
     assert "Traceback" not in missing.stderr and not (tmp_path / "a").exists()
     mm = tmp_path / "mug_mm.ply"
     load_mesh_file(mug_file)[0].apply_scale(1000.0).export(mm)
-    r = run_dexfg(["synth", *TINY, "--mesh", str(mm), "--out", str(tmp_path / "b")])
+    # placed as given (scale 1): a mug 170 m across is refused, naming the file and the likely unit
+    r = run_dexfg(["synth", *TINY, "--mesh", str(mm), "--mesh-scale", "1", "--out", str(tmp_path / "b")])
     assert r.returncode == 2 and "mug_mm.ply" in r.stderr and "millimetres" in r.stderr
-    assert not (tmp_path / "b").exists()
-    r = run_dexfg(["synth", *TINY, "--mesh", str(mm), "--mesh-scale", "0.001", "--out", str(tmp_path / "c")])
+    assert "Traceback" not in r.stderr and not (tmp_path / "b").exists()
+    # placed automatically: the unit is found
+    r = run_dexfg(["synth", *TINY, "--mesh", str(mm), "--out", str(tmp_path / "c")])
     assert r.returncode == 0, r.stderr
+    assert "unit mm" in r.stderr and _records(tmp_path / "c")[0]["object"]["unit"] == "mm"
 
 
 def test_correspond_map_carries_the_keypoints_onto_a_mesh_file(mug_file):

@@ -1,0 +1,291 @@
+"""Automatic category frame: a mesh in any pose and size brought into its category's frame by the
+category shape model itself.
+
+The same pose-and-code fit as shape completion (:mod:`.complete`: the model's instance ``code``
+placed by a similarity ``y = s R x + T``, network fixed, code and state optimised with Adam), with
+the objective a whole mesh allows: the placed model's signed distance against the mesh's own at
+samples near its surface (DeepSDF's clamped L1, as code inference), instead of a camera's view.
+
+Size: a real object's size is kept (a grasp on a resized mug is not a grasp on that mug), and the
+shape model's codes carry size, so scale is not fitted; what is found is the file's unit: the first
+of metres, millimetres, centimetres and inches under which the mesh's diagonal lies in the
+category's size range (its instances' diagonals, widened by half on each side), else the unit
+nearest the range's middle (reported).
+
+Starts: the mesh's principal axes laid onto the template's, under each of the cube's 24 rotations
+(the axes' order and signs are unknown, and a short or round part swaps them); each start is
+refined by a point-to-plane ICP against the template and ranked by its two-way surface distance;
+the best ``fits`` distinct ones get the full fit, and the one with the lowest signed-distance
+residual is kept. The mesh as given (identity) is always one of the starts, so a mesh already in
+the category frame stays there when that fits best.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+import trimesh
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+
+from dexfg_framework.geometry.sdf import mesh_signed_distance
+from dexfg_framework.shape.complete import CompletionConfig, _fit, _PlacedShape, _point_to_plane_step
+from dexfg_framework.shape.model import ShapeModel
+from dexfg_framework.shape.train import clamp
+
+
+#: file units tried, in this order: metres, millimetres, centimetres, inches (file unit -> metres)
+UNITS = {"m": 1.0, "mm": 0.001, "cm": 0.01, "in": 0.0254}
+
+
+def file_unit(diagonal: float, size_range: tuple[float, float]) -> tuple[str, float, bool]:
+    """(unit name, metres per file unit, in range) for a mesh ``diagonal`` (file units) against the
+    category's ``size_range`` of diagonals (metres)."""
+    lo, hi = size_range
+    for name, u in UNITS.items():
+        if lo <= diagonal * u <= hi:
+            return name, u, True
+    mid = math.sqrt(lo * hi)
+    name = min(UNITS, key=lambda n: abs(math.log(diagonal * UNITS[n] / mid)))
+    return name, UNITS[name], False
+
+
+@dataclass(frozen=True)
+class CanonicaliseConfig:
+    surface_points: int = 2000  # for the ICP ranking
+    sdf_samples: int = 6000  # near-surface samples of the mesh's signed distance for the fit
+    near_sigma: float = 0.02  # of the mesh's diagonal: how far from the surface the samples go
+    icp_iterations: int = 15
+    fits: int = 3  # distinct starts given the full fit
+    distinct_deg: float = 30.0
+    iterations: int = 80
+    batch: int = 1024
+    w_code: float = 5e-3
+    lr_code: float = 5e-3
+    lr_rotation: float = 1e-2
+    lr_translation: float = 1e-3
+    range_widening: float = 1.5  # the size range: instances' diagonals / this .. * this
+    seed: int = 0
+
+
+@dataclass
+class Placement:
+    """A similarity file -> category frame: ``x = scale * rotation @ y + translation`` (metres)."""
+
+    scale: float
+    rotation: np.ndarray
+    translation: np.ndarray
+    residual: float  # mean |SDF residual| at the near-surface samples after the fit (metres)
+
+    def matrix(self) -> np.ndarray:
+        T = np.eye(4)
+        T[:3, :3] = self.scale * self.rotation
+        T[:3, 3] = self.translation
+        return T
+
+    def as_dict(self) -> dict:
+        rpy = Rotation.from_matrix(self.rotation).as_euler("xyz")  # R = Rz(yaw) Ry(pitch) Rx(roll)
+        return {"scale": round(self.scale, 6), "rpy": [round(float(v), 6) for v in rpy],
+                "xyz": [round(float(v), 6) for v in self.translation], "residual_mm": round(self.residual * 1000, 3)}
+
+
+@dataclass
+class Canonicalisation:
+    """The chosen placement, the runner-up (another start, at least ``distinct_deg`` away), the
+    fitted code (latent,) and the file unit found."""
+
+    best: Placement
+    runner_up: Placement | None
+    code: torch.Tensor
+    starts: int
+    seconds: float
+    unit: str = "m"
+    unit_in_range: bool = True
+    history: list[float] = field(default_factory=list)
+
+    def summary(self) -> dict:
+        out = {"placement": self.best.as_dict(), "unit": self.unit, "unit_in_size_range": self.unit_in_range,
+               "starts": self.starts, "seconds": round(self.seconds, 2)}
+        if self.runner_up is not None:
+            out["runner_up"] = {**self.runner_up.as_dict(),
+                                "angle_to_best_deg": round(rotation_deg(self.best.rotation, self.runner_up.rotation), 2)}
+        return out
+
+
+def rotation_deg(A: np.ndarray, B: np.ndarray) -> float:
+    """The angle between two rotations, degrees."""
+    return float(np.degrees(np.arccos(np.clip((np.trace(A.T @ B) - 1) / 2, -1.0, 1.0))))
+
+
+def _principal_frame(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(centroid, (3, 3) axes as columns, largest spread first, right-handed)."""
+    c = points.mean(0)
+    _, vecs = np.linalg.eigh(np.cov((points - c).T))
+    axes = vecs[:, ::-1].copy()
+    if np.linalg.det(axes) < 0:
+        axes[:, 2] *= -1
+    return c, axes
+
+
+def _starts(points: np.ndarray, template_points: np.ndarray, s: float) -> list[tuple[float, np.ndarray, np.ndarray]]:
+    """Starts file -> template at scale ``s`` (the unit): (s, R, t), the file's own placement first."""
+    c_m, A_m = _principal_frame(points)
+    c_t, A_t = _principal_frame(template_points)
+    out = [(s, np.eye(3), np.zeros(3))]
+    for C in Rotation.create_group("O").as_matrix():
+        R = A_t @ C @ A_m.T
+        out.append((s, R, c_t - s * R @ c_m))
+    return out
+
+
+def _icp(points: np.ndarray, start: tuple[float, np.ndarray, np.ndarray], tree: cKDTree,
+         samples: np.ndarray, normals: np.ndarray, iterations: int) -> tuple[float, np.ndarray, np.ndarray]:
+    """Rigid point-to-plane ICP of ``points`` (scaled by the unit) onto the template samples."""
+    s, R, t = start
+    for _ in range(iterations):
+        moved = s * points @ R.T + t
+        d, j = tree.query(moved)
+        keep = d <= np.quantile(d, 0.9)
+        # the step composes onto (R, t): the scale stays outside, s R p + t -> dR (s R p + t) + dt
+        R, t = _point_to_plane_step(moved[keep], samples[j[keep]], normals[j[keep]], R, t)
+    return s, R, t
+
+
+def _two_way(points: np.ndarray, placed: tuple[float, np.ndarray, np.ndarray], tree: cKDTree,
+             samples: np.ndarray) -> float:
+    s, R, t = placed
+    moved = s * points @ R.T + t
+    return float(tree.query(moved)[0].mean() + cKDTree(moved).query(samples)[0].mean())
+
+
+def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Trimesh,
+                 size_range: tuple[float, float], cfg: CanonicaliseConfig = CanonicaliseConfig()) -> Canonicalisation:
+    """Place ``mesh`` (any pose, in metres, millimetres, centimetres or inches) in the category frame
+    of ``model`` (``template``: the category template's mesh in that frame; ``size_range``: the
+    category instances' smallest and largest diagonal, metres)."""
+    start_time = time.perf_counter()
+    lo, hi = size_range
+    unit, u, in_range = file_unit(float(np.linalg.norm(mesh.extents)),
+                                  (lo / cfg.range_widening, hi * cfg.range_widening))
+    mesh = mesh.copy().apply_scale(u)  # metres from here on; the unit goes back into the placement
+    rng = np.random.default_rng(cfg.seed)
+    pts, _ = trimesh.sample.sample_surface(mesh, cfg.surface_points, seed=cfg.seed)
+    tpl, faces = trimesh.sample.sample_surface(template, cfg.surface_points, seed=cfg.seed + 1)
+    tpl_normals = template.face_normals[faces]
+    tree = cKDTree(tpl)
+    ranked = []
+    for start in _starts(pts, tpl, 1.0):
+        placed = _icp(pts, start, tree, tpl, tpl_normals, cfg.icp_iterations)
+        ranked.append((_two_way(pts, placed, tree, tpl), placed))
+    ranked.sort(key=lambda r: r[0])
+    chosen: list[tuple[float, tuple[float, np.ndarray, np.ndarray]]] = []
+    for score, placed in ranked:
+        if all(rotation_deg(placed[1], other[1]) > cfg.distinct_deg for _, other in chosen):
+            chosen.append((score, placed))
+        if len(chosen) == cfg.fits:
+            break
+
+    # the mesh's own signed distance near its surface, in the file frame (normalised units)
+    diag = float(np.linalg.norm(mesh.extents))
+    surf, _ = trimesh.sample.sample_surface(mesh, cfg.sdf_samples, seed=cfg.seed + 2)
+    near = surf + rng.normal(size=surf.shape) * cfg.near_sigma * diag
+    y = np.concatenate([near, surf])
+    sdf = np.concatenate([mesh_signed_distance(near, mesh.vertices, mesh.faces), np.zeros(len(surf))])
+    norm = model.scale
+    y_n = torch.as_tensor(y / norm, dtype=model.codes.dtype, device=model.codes.device)
+    sdf_n = torch.as_tensor(sdf / norm, dtype=model.codes.dtype, device=model.codes.device)
+    delta = model.cfg.clamp
+    codes = model.codes.detach()
+    code_mean, code_std = codes.mean(0), codes.std(0).clamp_min(1e-4)
+    gen = torch.Generator().manual_seed(cfg.seed)
+
+    def objective(shape: _PlacedShape):
+        idx = torch.randint(0, len(y_n), (min(cfg.batch, len(y_n)),), generator=gen)
+        pred = shape.sdf(y_n[idx])
+        l_sdf = (clamp(pred, delta) - clamp(sdf_n[idx], delta)).abs().mean()
+        z = (shape.code - code_mean) / code_std
+        return l_sdf + cfg.w_code * z.pow(2).mean(), {"sdf": float(l_sdf.detach())}
+
+    fit_cfg = CompletionConfig(lr_code=cfg.lr_code, lr_rotation=cfg.lr_rotation, lr_translation=cfg.lr_translation,
+                               lr_scale=0.0)  # the unit is the scale: size stays the object's own
+    for p in model.parameters():
+        p.requires_grad_(False)
+    results = []
+    try:
+        with torch.enable_grad():
+            for _, (s, R, t) in chosen:
+                # file -> template (x = s R y + t) inverted: the placed shape maps canonical -> file
+                pose = np.eye(4)
+                pose[:3, :3], pose[:3, 3] = R.T, -R.T @ t / s
+                shape = _PlacedShape(model, code_mean, pose)
+                with torch.no_grad():
+                    shape.log_scale.fill_(math.log(1.0 / s))
+                history = _fit(shape, objective, cfg.iterations, fit_cfg)
+                with torch.no_grad():
+                    res = float((shape.sdf(y_n) - sdf_n).abs()[sdf_n.abs() < delta].mean()) * norm
+                results.append((res, shape, history))
+    finally:
+        for p in model.parameters():
+            p.requires_grad_(True)
+    results.sort(key=lambda r: r[0])
+
+    def placement(res: float, shape: _PlacedShape) -> Placement:
+        P = shape.pose_matrix()  # canonical -> file, scale in the rotation block
+        s = float(np.cbrt(np.linalg.det(P[:3, :3])))
+        Rc = P[:3, :3] / s
+        # canonical -> metres: y_m = s Rc x + p, and y_m = u y_file, so x = (u / s) Rc^T y_file - Rc^T p / s
+        return Placement(u / s, Rc.T, -Rc.T @ P[:3, 3] / s, res)
+
+    best = placement(results[0][0], results[0][1])
+    runner = None
+    for res, shape, _ in results[1:]:
+        p = placement(res, shape)
+        if rotation_deg(p.rotation, best.rotation) > cfg.distinct_deg:
+            runner = p
+            break
+    return Canonicalisation(best, runner, results[0][1].code.detach().clone(), len(ranked),
+                            time.perf_counter() - start_time, unit, in_range, results[0][2])
+
+
+def category_size_range(category) -> tuple[float, float]:
+    """(smallest, largest) bounding-box diagonal of a category's training instances, metres."""
+    d = [category.instance(i).diagonal for i in category.train_indices] or [category.instance(0).diagonal]
+    return min(d), max(d)
+
+
+def auto_mesh_instance(path, category, cfg: CanonicaliseConfig = CanonicaliseConfig()):
+    """A user's mesh file as an object of ``category`` placed by :func:`canonicalise` (the placement
+    cached by the file's content, the shape model file and the settings). Returns (ObjectMesh,
+    summary): the summary is what was found (placement, unit, residual, runner-up)."""
+    import hashlib
+    import json
+
+    from dexfg_framework.errors import DexfgError
+    from dexfg_framework.objects.mesh import (ObjectMesh, cached_arrays, check_extent, content_key,
+                                              load_mesh_file, name_file_object)
+
+    mesh, warnings = load_mesh_file(path, check_size=False)
+    weights = category.weights_path("shape_model")
+    if weights is None:
+        raise DexfgError(f"{path}: category {category.name!r} has no shape model to find the mesh's frame with; "
+                         "place it with --mesh-rpy/--mesh-xyz/--mesh-scale")
+    h = hashlib.sha256(weights.read_bytes())
+
+    def build() -> dict:
+        c = canonicalise(mesh, ShapeModel.load(weights), category.instance(0).mesh, category_size_range(category), cfg)
+        return {"matrix": c.best.matrix(), "summary": np.array(json.dumps(c.summary()))}
+
+    found = cached_arrays("placements", content_key([mesh], f"{cfg},v1", h), build)
+    summary = json.loads(str(found["summary"]))
+    placed = mesh.copy()
+    placed.apply_transform(found["matrix"])
+    check_extent(placed, path, f"the placement found (unit {summary['unit']})")
+    if not summary["unit_in_size_range"]:
+        warnings.append(f"{Path(path).name}: no unit puts it within the size range of {category.name!r}; "
+                        f"taken as {summary['unit']}")
+    obj = ObjectMesh("", placed, category.name, -1, warnings=warnings)
+    return name_file_object(obj, path, {"placement": "auto", **summary["placement"], "unit": summary["unit"]}), summary

@@ -1,0 +1,77 @@
+"""Automatic category frame (``shape/canonicalise.py``, ``dexfg categories align``): a held-out
+instance in a random pose and unit is brought back into the category frame by the shape model.
+The full protocol (10 random poses on mug, pen, knife and hammer) is ``benchmarks/bench_canonicalise.py``."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+from scipy.spatial.transform import Rotation
+
+from support import run_dexfg
+from dexfg_framework.registry import get_registry
+from dexfg_framework.shape.canonicalise import (UNITS, canonicalise, category_size_range, file_unit,
+                                                rotation_deg)
+from dexfg_framework.shape.model import ShapeModel
+
+
+def posed(mesh, k: int, unit: float):
+    """``mesh`` turned by random rotation ``k``, moved, and written in a unit of ``unit`` metres;
+    returns (mesh, R, the file -> category transform that undoes it)."""
+    R = Rotation.random(random_state=k).as_matrix()
+    t = np.random.default_rng(k).uniform(-0.2, 0.2, 3)
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R / unit, t / unit
+    m = mesh.copy()
+    m.apply_transform(T)
+    return m, R, np.linalg.inv(T)
+
+
+@pytest.mark.parametrize("category, poses", [("mug", (0, 1)), ("hammer", (2, 3))])
+def test_a_held_out_instance_in_a_random_pose_and_unit_comes_back(category, poses):
+    torch.set_num_threads(1)
+    cat = get_registry(load_entrypoints=False).category(category)
+    model = ShapeModel.load(cat.weights_path("shape_model"))
+    obj = cat.instance(cat.test_indices[0])
+    for k, unit in zip(poses, (UNITS["mm"], UNITS["m"])):
+        mesh, R, undo = posed(obj.mesh, k, unit)
+        found = canonicalise(mesh, model, cat.instance(0).mesh, category_size_range(cat))
+        assert found.unit == {UNITS["mm"]: "mm", UNITS["m"]: "m"}[unit]
+        assert rotation_deg(found.best.rotation, R.T) < 5.0
+        assert found.best.scale == pytest.approx(unit)  # the object's own size: only the unit is found
+        back = mesh.vertices @ found.best.matrix()[:3, :3].T + found.best.matrix()[:3, 3]
+        assert np.abs(back - obj.mesh.vertices).max() < 0.05 * obj.diagonal
+        assert found.runner_up is None or found.runner_up.residual >= found.best.residual
+
+
+def test_units_are_found_from_the_category_size_range():
+    assert file_unit(0.15, (0.05, 0.5))[:2] == ("m", 1.0)
+    assert file_unit(150.0, (0.05, 0.5))[:2] == ("mm", 0.001)
+    assert file_unit(15.0, (0.05, 0.5))[:2] == ("cm", 0.01)
+    assert file_unit(3.0, (0.05, 0.5))[:2] == ("in", 0.0254)  # 3 cm is too small; 3 inches fits
+    assert file_unit(6.0, (0.05, 0.5))[:2] == ("cm", 0.01)  # both would fit: centimetres come first
+    name, _, in_range = file_unit(1e5, (0.05, 0.5))
+    assert name == "mm" and not in_range  # nothing fits: the nearest, and said so
+
+
+def test_categories_align_writes_the_placed_mesh_and_a_picture(tmp_path):
+    cat = get_registry(load_entrypoints=False).category("mug")
+    obj = cat.instance(cat.test_indices[1])
+    mesh, _, _ = posed(obj.mesh, 5, UNITS["cm"])
+    path = tmp_path / "scan_cm.stl"
+    mesh.export(path)
+    out, png = tmp_path / "aligned.ply", tmp_path / "aligned.png"
+    r = run_dexfg(["categories", "align", str(path), "--category", "mug", "--out", str(out), "--render", str(png),
+                   "--json", "--threads", "1"])
+    assert r.returncode == 0, r.stderr
+    res = json.loads(r.stdout)
+    assert res["unit"] == "cm" and res["placement"]["residual_mm"] < 2.0 and "runner_up" in res
+    import trimesh
+
+    placed = trimesh.load(out, force="mesh")
+    assert np.allclose(placed.bounds, obj.mesh.bounds, atol=0.05 * obj.diagonal)
+    assert png.is_file() and png.stat().st_size > 10_000
+    bad = run_dexfg(["categories", "align", str(path), "--category", "mug", "--out", str(tmp_path / "x.txt")])
+    assert bad.returncode == 2 and "x.txt" in bad.stderr and not (tmp_path / "x.txt").exists()
