@@ -8,9 +8,9 @@ samples near its surface (DeepSDF's clamped L1, as code inference), instead of a
 
 Size: a real object's size is kept (a grasp on a resized mug is not a grasp on that mug), and the
 shape model's codes carry size, so scale is not fitted; what is found is the file's unit: the first
-of metres, millimetres, centimetres and inches under which the mesh's diagonal lies in the
-category's size range (its instances' diagonals, widened by half on each side), else the unit
-nearest the range's middle (reported).
+among metres, millimetres, centimetres and inches under which the mesh's diagonal comes nearest
+the middle of the category's size range (its instances' diagonals; a diagonal outside the range
+widened by half on each side is reported).
 
 Starts: the mesh's principal axes laid onto the template's, under each of the cube's 24 rotations
 (the axes' order and signs are unknown, and a short or round part swaps them); each start is
@@ -44,14 +44,13 @@ UNITS = {"m": 1.0, "mm": 0.001, "cm": 0.01, "in": 0.0254}
 
 def file_unit(diagonal: float, size_range: tuple[float, float]) -> tuple[str, float, bool]:
     """(unit name, metres per file unit, in range) for a mesh ``diagonal`` (file units) against the
-    category's ``size_range`` of diagonals (metres)."""
+    category's ``size_range`` of diagonals (metres): the unit that puts the diagonal nearest the
+    range's (geometric) middle; centimetres and inches differ by only 2.54, so "first that fits"
+    would read a knife in inches as a small one in centimetres."""
     lo, hi = size_range
-    for name, u in UNITS.items():
-        if lo <= diagonal * u <= hi:
-            return name, u, True
     mid = math.sqrt(lo * hi)
     name = min(UNITS, key=lambda n: abs(math.log(diagonal * UNITS[n] / mid)))
-    return name, UNITS[name], False
+    return name, UNITS[name], lo <= diagonal * UNITS[name] <= hi
 
 
 @dataclass(frozen=True)
@@ -63,8 +62,9 @@ class CanonicaliseConfig:
     fits: int = 3  # distinct starts given the full fit
     distinct_deg: float = 30.0
     iterations: int = 80
+    final_iterations: int = 80  # more for the best two: near-ties (a hammer's claw and face swapped) part here
     batch: int = 1024
-    w_code: float = 5e-3
+    w_code: float = 0.1  # in units of the training codes' spread: at 5e-3 the code bent a hammer's face into its claw and the flip fitted better
     lr_code: float = 5e-3
     lr_rotation: float = 1e-2
     lr_translation: float = 1e-3
@@ -214,6 +214,11 @@ def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Tri
                                lr_scale=0.0)  # the unit is the scale: size stays the object's own
     for p in model.parameters():
         p.requires_grad_(False)
+    def residual(shape: _PlacedShape) -> float:
+        """Mean |SDF error| at every sample within the clamp, metres."""
+        with torch.no_grad():
+            return float((shape.sdf(y_n) - sdf_n).abs()[sdf_n.abs() < delta].mean()) * norm
+
     results = []
     try:
         with torch.enable_grad():
@@ -225,9 +230,11 @@ def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Tri
                 with torch.no_grad():
                     shape.log_scale.fill_(math.log(1.0 / s))
                 history = _fit(shape, objective, cfg.iterations, fit_cfg)
-                with torch.no_grad():
-                    res = float((shape.sdf(y_n) - sdf_n).abs()[sdf_n.abs() < delta].mean()) * norm
-                results.append((res, shape, history))
+                results.append((residual(shape), shape, history))
+            results.sort(key=lambda r: r[0])
+            for k, (_, shape, history) in enumerate(results[:2]):
+                history = history + _fit(shape, objective, cfg.final_iterations, fit_cfg)
+                results[k] = (residual(shape), shape, history)
     finally:
         for p in model.parameters():
             p.requires_grad_(True)
