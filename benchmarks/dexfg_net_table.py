@@ -110,7 +110,7 @@ def plan_all(args, reg) -> tuple[list[Path], dict]:
                           f"{summary['sampling_seconds']:.3f} s, best score {summary['grasps'][0]['score']:.3f}",
                           flush=True)
         if args.full_meshes:  # the paper's setting for its Table VI: complete meshes
-            for index in cat.test_indices[:args.instances]:
+            for index in cat.test_indices[:args.full_mesh_instances or args.instances]:
                 for hand, planner in planners.items():
                     out = args.out / f"{hand}-mesh" / name / cat.instance_name(index)
                     folders.append(out)
@@ -133,7 +133,7 @@ def table(summary: dict, hands: list[str], categories: list[str]) -> str:
             got = [v for v in vals if v is not None]
             if not m:
                 continue
-            lines.append(f"| DexFG-Net {hand}, {label} (ours) | "
+            lines.append(f"| DexFG-Net {hand}, {label} (ours, {m.get('n_grasps', '?')} grasps) | "
                          + " | ".join("-" if v is None else f"{v:.2f}" for v in vals)
                          + (f" | {sum(got) / len(got):.3f} |" if got else " | - |"))
         if hand in opt:
@@ -159,6 +159,8 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=None)
     ap.add_argument("--markdown", type=Path, default=None)
     ap.add_argument("--full-meshes", action="store_true", help="also plan on the test instances' own meshes")
+    ap.add_argument("--full-mesh-instances", type=int, default=None,
+                    help="test instances per category for the full-mesh rows (default: --instances)")
     ap.add_argument("--complete-only", action="store_true", help="only scan and complete the clouds (kept for later runs)")
     args = ap.parse_args()
     if args.threads:

@@ -44,7 +44,9 @@ def _summary(cat) -> dict:
         "test_instances": len(cat.test_indices),
         "keypoints": list(cat.spec.keypoints),
         "regions": list(cat.spec.regions),
-        "demos": list(cat.spec.demos),
+        "demos": [str(p.relative_to(cat.folder)) if p.is_relative_to(cat.folder) else str(p) for p in cat.demo_paths()],
+        "added_instances": [{"name": m.name, "package": package, "file": str(folder / m.file)}
+                            for folder, m, package in cat.added],
         "generator": cat.spec.generator.name if cat.spec.generator else None,
         "source": cat.source,
         "folder": str(cat.folder),

@@ -14,7 +14,7 @@ import numpy as np
 from dexfg_framework.errors import SpecError, unknown_name
 from dexfg_framework.objects.generator import Region, ShapeGenerator, Volume
 from dexfg_framework.objects.mesh import ObjectMesh, load_mesh_file
-from dexfg_framework.specs.category import CategorySpec
+from dexfg_framework.specs.category import CategoryExtensionSpec, CategorySpec, MeshInstanceSpec
 from dexfg_framework.specs.load import load_spec, read_yaml, yaml_line
 
 CATEGORY_FILE = "category.yaml"
@@ -30,6 +30,10 @@ class Category:
     folder: Path
     generator: ShapeGenerator | None
     source: str = ""
+    #: instances added by ``extends:`` packages: (package folder, mesh spec, package name), after the category's own
+    added: list[tuple[Path, MeshInstanceSpec, str]] = field(default_factory=list)
+    #: demonstrations added by ``extends:`` packages
+    added_demos: list[Path] = field(default_factory=list)
     _instances: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -38,13 +42,13 @@ class Category:
 
     @property
     def n_instances(self) -> int:
-        return (self.spec.generator.count if self.spec.generator else 0) + len(self.spec.meshes)
+        return (self.spec.generator.count if self.spec.generator else 0) + len(self.spec.meshes) + len(self.added)
 
     @property
     def test_indices(self) -> list[int]:
         if self.spec.split.test:
             return sorted(self.spec.split.test)
-        n = self.n_instances
+        n = self.n_instances - len(self.added)  # added instances are never held out by default
         k = min(DEFAULT_TEST_COUNT, max(0, n - 1))
         return list(range(n - k, n))
 
@@ -57,14 +61,16 @@ class Category:
         n_gen = self.spec.generator.count if self.spec.generator else 0
         if index < n_gen:
             return f"{self.name}_{index:03d}"
-        return self.spec.meshes[index - n_gen].name
+        if index < n_gen + len(self.spec.meshes):
+            return self.spec.meshes[index - n_gen].name
+        return self.added[index - n_gen - len(self.spec.meshes)][1].name
 
     @property
     def instance_names(self) -> list[str]:
         return [self.instance_name(i) for i in range(self.n_instances)]
 
     def demo_paths(self) -> list[Path]:
-        return [self.folder / d for d in self.spec.demos]
+        return [self.folder / d for d in self.spec.demos] + list(self.added_demos)
 
     def weights_path(self, kind: str) -> Path | None:
         rel = self.spec.weights.get(kind)
@@ -101,9 +107,13 @@ class Category:
             return ObjectMesh(self.instance_name(i), obj.mesh, self.name, i,
                               {k: np.asarray(v, dtype=float) for k, v in obj.keypoints.items()},
                               obj.regions, obj.params)
-        m = self.spec.meshes[i - n_gen]
-        where = f"{self.folder / CATEGORY_FILE} meshes[{i - n_gen}].file"
-        mesh, warnings = load_mesh_file(self.folder / m.file, m.scale, where)
+        if i < n_gen + len(self.spec.meshes):
+            folder, m, k = self.folder, self.spec.meshes[i - n_gen], i - n_gen
+        else:
+            folder, m, _ = self.added[i - n_gen - len(self.spec.meshes)]
+            k = [a[1] for a in self.added if a[0] == folder].index(m)
+        where = f"{folder / CATEGORY_FILE} meshes[{k}].file"
+        mesh, warnings = load_mesh_file(folder / m.file, m.scale, where)
         regions = {name: Region(name, tuple(Volume(v.kind, tuple(v.a), tuple(v.b), v.radius,
                                                    (v.rpy[0], v.rpy[1], v.rpy[2])) for v in vols))
                    for name, vols in m.regions.items()}
@@ -111,14 +121,88 @@ class Category:
                           regions, {}, warnings)
 
 
+@dataclass
+class CategoryExtension:
+    """A validated ``extends:`` package: mesh instances (and demonstrations) for another category."""
+
+    spec: CategoryExtensionSpec
+    folder: Path
+    source: str = ""
+
+    @property
+    def name(self) -> str:
+        return f"{self.spec.name} (extends {self.spec.extends})"
+
+
+def extend_category(base: Category, ext: CategoryExtension) -> list[str]:
+    """Add ``ext``'s instances and demonstrations to ``base`` (in place); returns the problems (then
+    nothing is added): a name the category already has, a keypoint or region it does not know."""
+    path = ext.folder / CATEGORY_FILE
+    _, text = read_yaml(path)
+    problems = []
+    taken = set(base.instance_names)
+    for k, m in enumerate(ext.spec.meshes):
+        line = yaml_line(text, ("meshes", k, "name"))
+        if m.name in taken:
+            problems.append(f"{path}: line {line} meshes[{k}].name: {m.name!r} is already an instance of "
+                            f"{base.name!r}; choose another name")
+        taken.add(m.name)
+        for field_name, have in (("keypoints", base.spec.keypoints), ("regions", base.spec.regions)):
+            for key in getattr(m, field_name):
+                if key not in have:
+                    problems.append(f"{path}: line {yaml_line(text, ('meshes', k, field_name, key))} "
+                                    f"meshes[{k}].{field_name}.{key}: {base.name!r} has no such "
+                                    f"{field_name[:-1]} (it has {', '.join(have)})")
+    if not problems:
+        base.added += [(ext.folder, m, ext.name) for m in ext.spec.meshes]
+        base.added_demos += [ext.folder / d for d in ext.spec.demos]
+        base._instances.clear()
+    return problems
+
+
+def extended(base: Category, ext: CategoryExtension) -> tuple[Category, list[str]]:
+    """A copy of ``base`` with ``ext`` added last (the registry's category is left as it is; were
+    ``ext`` installed already, its entries there are replaced)."""
+    here = ext.folder.resolve()
+    added = [a for a in base.added if a[0].resolve() != here]
+    demos = [d for d in base.added_demos if d.parent.resolve() != here and here not in d.resolve().parents]
+    copy = Category(base.spec, base.folder, base.generator, base.source, added, demos)
+    return copy, extend_category(copy, ext)
+
+
+def _check_extension_folder(folder: Path, source: str):
+    path = folder / CATEGORY_FILE
+    try:
+        spec = load_spec(path, CategoryExtensionSpec)
+    except SpecError as e:
+        return None, [str(e)]
+    _, text = read_yaml(path)
+    problems = []
+    for k, m in enumerate(spec.meshes):
+        if not (folder / m.file).is_file():
+            problems.append(f"{path}: line {yaml_line(text, ('meshes', k, 'file'))} meshes[{k}].file: "
+                            f"{m.file!r} not found in {folder}")
+    for k, d in enumerate(spec.demos):
+        if not (folder / d).is_file():
+            problems.append(f"{path}: line {yaml_line(text, ('demos', k))} demos[{k}]: {d!r} not found in {folder}")
+    return (None if problems else CategoryExtension(spec, folder, source)), problems
+
+
 def check_category_folder(folder: Path | str, generators: dict[str, type], source: str = ""):
-    """Validate a category folder. Returns (Category or None, problems)."""
+    """Validate a category folder. Returns (Category, or CategoryExtension for an ``extends:``
+    package, or None; problems)."""
     folder = Path(folder)
     path = folder / CATEGORY_FILE
     if not folder.is_dir():
         return None, [f"{folder}: not a folder (a category is a folder holding {CATEGORY_FILE})"]
     if not path.is_file():
         return None, [f"{folder}: no {CATEGORY_FILE} in this folder"]
+    try:
+        raw, _ = read_yaml(path)
+    except SpecError as e:
+        return None, [str(e)]
+    if isinstance(raw, dict) and "extends" in raw:
+        return _check_extension_folder(folder, source)
     try:
         spec = load_spec(path, CategorySpec)
     except SpecError as e:
@@ -164,7 +248,8 @@ def check_category_folder(folder: Path | str, generators: dict[str, type], sourc
     return Category(spec, folder, gen, source), []
 
 
-def load_category_folder(folder: Path | str, generators: dict[str, type], source: str = "") -> Category:
+def load_category_folder(folder: Path | str, generators: dict[str, type], source: str = ""
+                         ) -> Category | CategoryExtension:
     cat, problems = check_category_folder(folder, generators, source)
     if problems:
         raise SpecError(f"{folder}: {len(problems)} problem(s):\n" + "\n".join(f"  {p}" for p in problems))

@@ -8,9 +8,10 @@ import numpy as np
 
 from dexfg_framework.contact.demo import load_demo
 from dexfg_framework.errors import DexfgError
-from dexfg_framework.objects.category import check_category_folder
+from dexfg_framework.objects.category import CategoryExtension, check_category_folder, extended
 from dexfg_framework.registry.manager import Registry
 from dexfg_framework.shape.train import train_config_for
+from dexfg_framework.specs.load import read_yaml, yaml_line
 
 #: Keypoints must lie this close to the surface, metres.
 KEYPOINT_TOLERANCE = 0.001
@@ -21,7 +22,22 @@ def check_category(folder: Path | str, reg: Registry) -> list[str]:
     cat, problems = check_category_folder(folder, reg.generators())
     if cat is None:
         return problems
-    for i in range(cat.n_instances):
+    indices = range(cat.n_instances) if not isinstance(cat, CategoryExtension) else None
+    demos = None
+    if isinstance(cat, CategoryExtension):  # checked as part of the category it extends
+        try:
+            base = reg.category(cat.spec.extends)
+        except DexfgError as e:
+            path = Path(folder) / "category.yaml"
+            return [f"{path}: line {yaml_line(read_yaml(path)[1], ('extends',))} extends: {e}"]
+        n_added, n_demos = len(cat.spec.meshes), len(cat.spec.demos)
+        cat, problems = extended(base, cat)
+        if problems:
+            return problems
+        indices = range(cat.n_instances - n_added, cat.n_instances)
+        demos = cat.demo_paths()[len(cat.demo_paths()) - n_demos:]
+    assert indices is not None
+    for i in indices:
         try:
             obj = cat.instance(i)
         except (DexfgError, ValueError) as e:
@@ -29,17 +45,23 @@ def check_category(folder: Path | str, reg: Registry) -> list[str]:
             continue
         if not obj.mesh.is_watertight:
             problems.append(f"{folder}: instance {obj.name}: mesh is not watertight")
-        missing = [k for k in cat.spec.keypoints if k not in obj.keypoints]
-        if missing:
-            problems.append(f"{folder}: instance {obj.name}: keypoints {missing} missing")
+        names = cat.spec.keypoints
+        if i < cat.n_instances - len(cat.added):  # the category's own: every keypoint
+            missing = [k for k in names if k not in obj.keypoints]
+            if missing:
+                problems.append(f"{folder}: instance {obj.name}: keypoints {missing} missing")
+                continue
+        else:  # an added mesh: the keypoints it gives (without them it is left out of PCK only)
+            names = [k for k in names if k in obj.keypoints]
+        if not names:
             continue
-        kp = np.array([obj.keypoints[k] for k in cat.spec.keypoints])
+        kp = np.array([obj.keypoints[k] for k in names])
         d = obj.signed_distance_exact(kp)
-        for k, dd in zip(cat.spec.keypoints, d):
+        for k, dd in zip(names, d):
             if abs(dd) > KEYPOINT_TOLERANCE:
                 problems.append(f"{folder}: instance {obj.name}: keypoint {k!r} is {abs(dd) * 1000:.1f} mm off "
                                 f"the surface")
-    for d in cat.demo_paths():
+    for d in cat.demo_paths() if demos is None else demos:
         try:
             load_demo(d, reg, category=cat)  # the folder need not be installed
         except DexfgError as e:

@@ -207,10 +207,27 @@ class Registry:
             from dexfg_framework.objects.category import load_category_folder  # lazy: plugin parts load on demand
 
             gens = self.generators()
-            self._cache["categories"] = self._load_folders(
+            loaded = self._load_folders(
                 "category", "dexfg_register_object_categories", "DEXFG_CATEGORY_PATH", category_folders,
                 lambda folder, plugin: load_category_folder(folder, gens, source=plugin))
+            self._cache["categories"] = self._with_extensions(loaded)
         return self._cache["categories"]
+
+    def _with_extensions(self, loaded: dict) -> dict:
+        """The categories, each with the instances of the ``extends:`` packages that name it added
+        (a package naming no installed category, or clashing with it, becomes a problem)."""
+        from dexfg_framework.objects.category import CategoryExtension, extend_category
+
+        cats = {n: c for n, c in loaded.items() if not isinstance(c, CategoryExtension)}
+        for ext in (c for c in loaded.values() if isinstance(c, CategoryExtension)):
+            base = cats.get(ext.spec.extends)
+            if base is None:
+                err = unknown_name("category", ext.spec.extends, cats)
+                self.problems.append(f"plugin {ext.source!r}: {ext.folder / 'category.yaml'}: extends: {err}")
+                continue
+            for p in extend_category(base, ext):
+                self.problems.append(f"plugin {ext.source!r}: {p}")
+        return cats
 
     def category(self, name: str):
         """The category ``name``; an unknown name suggests the close match."""

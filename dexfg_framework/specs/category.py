@@ -106,3 +106,18 @@ class CategorySpec(StrictModel):
             if missing:
                 raise ValueError(f"meshes[{i}] ({m.name}): keypoints {sorted(missing)} are missing")
         return self
+
+
+class CategoryExtensionSpec(StrictModel):
+    """``category.yaml`` of a package that extends an installed category (``extends: mug``): it adds
+    mesh instances (and optionally demonstrations) to it, reusing its shape model, template,
+    keypoint and region names. Keypoints and regions of the added meshes are optional (a mesh
+    without them is left out of PCK only)."""
+
+    schema_version: Literal[1]
+    extends: str = Field(pattern=NAME_PATTERN, description="the category these instances join")
+    name: str = Field(pattern=NAME_PATTERN, description="this package's name (for messages and provenance)")
+    description: str = ""
+    meshes: list[MeshInstanceSpec] = Field(min_length=1)
+    demos: list[str] = Field([], description="more demonstrations (relative to this folder), after the category's")
+    source: str = ""

@@ -81,3 +81,49 @@ def test_correspond_map_carries_the_keypoints_onto_a_mesh_file(mug_file):
     assert res["object"].startswith("my_mug-") and set(res["keypoints"]) == set(truth.keypoints)
     err = [np.linalg.norm(np.array(p) - truth.keypoints[k]) for k, p in res["keypoints"].items()]
     assert np.median(err) < 0.02 * truth.diagonal  # PCK@0.02 for most of them
+
+
+def _extension(folder, mug_file, name="scan_mug", extends="mug"):
+    """An ``extends:`` package: one scanned mug (no keypoints, no regions) added to the mug category."""
+    import shutil
+
+    folder.mkdir(parents=True, exist_ok=True)
+    shutil.copy(mug_file, folder / "scan.ply")
+    (folder / "category.yaml").write_text(f"schema_version: 1\nextends: {extends}\nname: my_mugs\n"
+                                          f"meshes:\n  - name: {name}\n    file: scan.ply\n")
+    return folder
+
+
+def test_an_extends_package_adds_an_instance_that_synth_and_eval_accept(mug_file, tmp_path):
+    import os
+
+    pkg = _extension(tmp_path / "my_mugs", mug_file)
+    env = dict(os.environ, DEXFG_CATEGORY_PATH=str(pkg))
+    check = run_dexfg(["categories", "check", str(pkg)], env=env)
+    assert check.returncode == 0, check.stdout + check.stderr
+    show = json.loads(run_dexfg(["categories", "show", "mug", "--json"], env=env).stdout)
+    assert show["instances"] == 21 and show["added_instances"][0]["name"] == "scan_mug"
+    assert show["test_instances"] == 4  # the category's own held-out instances, not the added one
+    out = tmp_path / "ds"
+    r = run_dexfg(["synth", *TINY, "--instances", "scan_mug", "--out", str(out)], env=env)
+    assert r.returncode == 0, r.stderr
+    (rec,) = _records(out)
+    assert rec["instance"] == "scan_mug" and rec["instance_index"] == 20
+    ev = run_dexfg(["eval", str(out), "--json", "--workers", "1", "--no-sim"], env=env)
+    assert ev.returncode == 0, ev.stderr
+    # without the package installed the category is as shipped
+    assert json.loads(run_dexfg(["categories", "show", "mug", "--json"]).stdout)["instances"] == 20
+
+
+def test_bad_extends_packages_are_reported_by_file_and_line(mug_file, tmp_path):
+    import os
+
+    clash = _extension(tmp_path / "clash", mug_file, name="mug_003")
+    r = run_dexfg(["categories", "check", str(clash)])
+    assert r.returncode != 0 and "line 5 meshes[0].name: 'mug_003' is already an instance of 'mug'" in r.stdout + r.stderr
+    typo = _extension(tmp_path / "typo", mug_file, extends="mugg")
+    r = run_dexfg(["categories", "check", str(typo)])
+    assert r.returncode != 0 and "line 2 extends: no category 'mugg'" in r.stderr and "Did you mean 'mug'" in r.stderr
+    env = dict(os.environ, DEXFG_CATEGORY_PATH=str(typo))
+    r = run_dexfg(["categories", "show", "mug", "--json"], env=env)  # the rest still works, the problem is said
+    assert r.returncode == 0 and "mugg" in r.stderr and json.loads(r.stdout)["instances"] == 20
