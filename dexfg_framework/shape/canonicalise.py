@@ -162,17 +162,10 @@ def _two_way(points: np.ndarray, placed: tuple[float, np.ndarray, np.ndarray], t
     return float(tree.query(moved)[0].mean() + cKDTree(moved).query(samples)[0].mean())
 
 
-def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Trimesh,
-                 size_range: tuple[float, float], cfg: CanonicaliseConfig = CanonicaliseConfig()) -> Canonicalisation:
-    """Place ``mesh`` (any pose, in metres, millimetres, centimetres or inches) in the category frame
-    of ``model`` (``template``: the category template's mesh in that frame; ``size_range``: the
-    category instances' smallest and largest diagonal, metres)."""
-    start_time = time.perf_counter()
-    lo, hi = size_range
-    unit, u, in_range = file_unit(float(np.linalg.norm(mesh.extents)),
-                                  (lo / cfg.range_widening, hi * cfg.range_widening))
-    mesh = mesh.copy().apply_scale(u)  # metres from here on; the unit goes back into the placement
-    rng = np.random.default_rng(cfg.seed)
+def _best_starts(mesh: trimesh.Trimesh, template: trimesh.Trimesh, cfg: CanonicaliseConfig
+                 ) -> tuple[int, list[tuple[float, tuple[float, np.ndarray, np.ndarray]]]]:
+    """(starts tried, the best ``cfg.fits`` distinct (two-way distance, (s, R, t) file -> template)
+    after ICP), best first."""
     pts, _ = trimesh.sample.sample_surface(mesh, cfg.surface_points, seed=cfg.seed)
     tpl, faces = trimesh.sample.sample_surface(template, cfg.surface_points, seed=cfg.seed + 1)
     tpl_normals = template.face_normals[faces]
@@ -188,13 +181,31 @@ def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Tri
             chosen.append((score, placed))
         if len(chosen) == cfg.fits:
             break
+    return len(ranked), chosen
 
-    # the mesh's own signed distance near its surface, in the file frame (normalised units)
+
+def _sdf_samples_of(mesh: trimesh.Trimesh, cfg: CanonicaliseConfig) -> tuple[np.ndarray, np.ndarray]:
+    """(N, 3) points near and on the mesh's surface and (N,) its signed distance there (metres)."""
+    rng = np.random.default_rng(cfg.seed)
     diag = float(np.linalg.norm(mesh.extents))
     surf, _ = trimesh.sample.sample_surface(mesh, cfg.sdf_samples, seed=cfg.seed + 2)
     near = surf + rng.normal(size=surf.shape) * cfg.near_sigma * diag
-    y = np.concatenate([near, surf])
     sdf = np.concatenate([mesh_signed_distance(near, mesh.vertices, mesh.faces), np.zeros(len(surf))])
+    return np.concatenate([near, surf]), sdf
+
+
+def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Trimesh,
+                 size_range: tuple[float, float], cfg: CanonicaliseConfig = CanonicaliseConfig()) -> Canonicalisation:
+    """Place ``mesh`` (any pose, in metres, millimetres, centimetres or inches) in the category frame
+    of ``model`` (``template``: the category template's mesh in that frame; ``size_range``: the
+    category instances' smallest and largest diagonal, metres)."""
+    start_time = time.perf_counter()
+    lo, hi = size_range
+    unit, u, in_range = file_unit(float(np.linalg.norm(mesh.extents)),
+                                  (lo / cfg.range_widening, hi * cfg.range_widening))
+    mesh = mesh.copy().apply_scale(u)  # metres from here on; the unit goes back into the placement
+    n_starts, chosen = _best_starts(mesh, template, cfg)
+    y, sdf = _sdf_samples_of(mesh, cfg)
     norm = model.scale
     y_n = torch.as_tensor(y / norm, dtype=model.codes.dtype, device=model.codes.device)
     sdf_n = torch.as_tensor(sdf / norm, dtype=model.codes.dtype, device=model.codes.device)
@@ -254,7 +265,7 @@ def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Tri
         if rotation_deg(p.rotation, best.rotation) > cfg.distinct_deg:
             runner = p
             break
-    return Canonicalisation(best, runner, results[0][1].code.detach().clone(), len(ranked),
+    return Canonicalisation(best, runner, results[0][1].code.detach().clone(), n_starts,
                             time.perf_counter() - start_time, unit, in_range, results[0][2])
 
 

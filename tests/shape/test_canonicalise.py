@@ -75,3 +75,20 @@ def test_categories_align_writes_the_placed_mesh_and_a_picture(tmp_path):
     assert png.is_file() and png.stat().st_size > 10_000
     bad = run_dexfg(["categories", "align", str(path), "--category", "mug", "--out", str(tmp_path / "x.txt")])
     assert bad.returncode == 2 and "x.txt" in bad.stderr and not (tmp_path / "x.txt").exists()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("category", ["mug", "pen", "knife", "hammer"])
+def test_nine_of_ten_random_poses_come_back(category):
+    """The issue's protocol (also ``benchmarks/bench_canonicalise.py``, which prints the figures)."""
+    torch.set_num_threads(1)
+    cat = get_registry(load_entrypoints=False).category(category)
+    model = ShapeModel.load(cat.weights_path("shape_model"))
+    obj = cat.instance(cat.test_indices[0])
+    units = list(UNITS.values())
+    good = 0
+    for k in range(10):
+        mesh, R, _ = posed(obj.mesh, k, units[k % 4])
+        found = canonicalise(mesh, model, cat.instance(0).mesh, category_size_range(cat))
+        good += rotation_deg(found.best.rotation, R.T) < 5.0 and found.best.scale == pytest.approx(units[k % 4])
+    assert good >= 9
