@@ -261,9 +261,9 @@ def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Tri
     best = placement(results[0][0], results[0][1])
     runner = None
     for res, shape, _ in results[1:]:
-        p = placement(res, shape)
-        if rotation_deg(p.rotation, best.rotation) > cfg.distinct_deg:
-            runner = p
+        other = placement(res, shape)
+        if rotation_deg(other.rotation, best.rotation) > cfg.distinct_deg:
+            runner = other
             break
     return Canonicalisation(best, runner, results[0][1].code.detach().clone(), n_starts,
                             time.perf_counter() - start_time, unit, in_range, results[0][2])

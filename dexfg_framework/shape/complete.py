@@ -32,6 +32,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 import torch
@@ -335,7 +336,10 @@ class _Objective:
                       "pc": float(l_pc.detach()), "free": float(l_free.detach()), "rendered": float(len(rendered))}
 
 
-def _fit(shape: _PlacedShape, objective: _Objective, iterations: int, cfg: CompletionConfig) -> list[float]:
+def _fit(shape: _PlacedShape, objective: Callable[[_PlacedShape], tuple[torch.Tensor, dict[str, float]]],
+         iterations: int, cfg: CompletionConfig) -> list[float]:
+    """Adam on ``objective(shape)`` (the loss and its terms) over code, rotation, translation and
+    scale: the pose-and-code fit shape completion and canonicalisation share."""
     opt = torch.optim.Adam([{"params": [shape.code], "lr": cfg.lr_code},
                             {"params": [shape.rotation], "lr": cfg.lr_rotation},
                             {"params": [shape.translation], "lr": cfg.lr_translation / shape.model.scale},
