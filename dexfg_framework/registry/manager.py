@@ -216,7 +216,7 @@ class Registry:
     def _with_extensions(self, loaded: dict) -> dict:
         """The categories, each with the instances of the ``extends:`` packages that name it added
         (a package naming no installed category, or clashing with it, becomes a problem)."""
-        from dexfg_framework.objects.category import CategoryExtension, extend_category
+        from dexfg_framework.objects.category import CategoryExtension, extend_category  # lazy: as categories()
 
         cats = {n: c for n, c in loaded.items() if not isinstance(c, CategoryExtension)}
         for ext in (c for c in loaded.values() if isinstance(c, CategoryExtension)):

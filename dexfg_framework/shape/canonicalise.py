@@ -21,10 +21,12 @@ the category frame stays there when that fits best.
 """
 from __future__ import annotations
 
+import hashlib
+import json
 import math
-from pathlib import Path
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import torch
@@ -32,7 +34,10 @@ import trimesh
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
+from dexfg_framework.errors import DexfgError
 from dexfg_framework.geometry.sdf import mesh_signed_distance
+from dexfg_framework.objects.mesh import (ObjectMesh, cached_arrays, check_extent, content_key, load_mesh_file,
+                                          name_file_object)
 from dexfg_framework.shape.complete import CompletionConfig, _fit, _PlacedShape, _point_to_plane_step
 from dexfg_framework.shape.model import ShapeModel
 from dexfg_framework.shape.train import clamp
@@ -279,13 +284,6 @@ def auto_mesh_instance(path, category, cfg: CanonicaliseConfig = CanonicaliseCon
     """A user's mesh file as an object of ``category`` placed by :func:`canonicalise` (the placement
     cached by the file's content, the shape model file and the settings). Returns (ObjectMesh,
     summary): the summary is what was found (placement, unit, residual, runner-up)."""
-    import hashlib
-    import json
-
-    from dexfg_framework.errors import DexfgError
-    from dexfg_framework.objects.mesh import (ObjectMesh, cached_arrays, check_extent, content_key,
-                                              load_mesh_file, name_file_object)
-
     mesh, warnings = load_mesh_file(path, check_size=False)
     weights = category.weights_path("shape_model")
     if weights is None:

@@ -34,10 +34,14 @@ from pathlib import Path
 import numpy as np
 import torch
 import trimesh
+from safetensors import SafetensorError, safe_open
+from safetensors.torch import load_file, save_file
+from scipy.ndimage import binary_fill_holes
 from torch import nn
 
 from dexfg_framework.atomic import atomic_path
 from dexfg_framework.errors import DexfgError
+from dexfg_framework.objects.scan import scan_view
 
 FORMAT = "dexfg-voxel-completer"
 FORMAT_VERSION = 1
@@ -109,8 +113,6 @@ def voxelise_mesh(mesh: trimesh.Trimesh, frame: GridFrame, samples_per_cell: flo
     """(R, R, R) bool: binvox-style occupancy of ``mesh`` (in the grid's frame): the voxels its
     surface passes through (found by dense seeded surface samples, ``samples_per_cell`` per cell
     face area), and the voxels they enclose."""
-    from scipy.ndimage import binary_fill_holes
-
     r = frame.resolution
     n = int(np.ceil(samples_per_cell * mesh.area / frame.cell ** 2))
     points, _ = trimesh.sample.sample_surface(mesh, max(n, 1000), seed=0)
@@ -124,7 +126,7 @@ def voxelise_mesh(mesh: trimesh.Trimesh, frame: GridFrame, samples_per_cell: flo
 def voxel_mesh(occupancy: np.ndarray, frame: GridFrame, level: float = 0.5) -> trimesh.Trimesh | None:
     """Marching cubes of an (R, R, R) occupancy probability at ``level``, in the grid's frame
     (closed: the grid is padded with empty voxels); None when no voxel reaches ``level``."""
-    from skimage.measure import marching_cubes
+    from skimage.measure import marching_cubes  # lazy: scikit-image, only when a mesh is extracted
 
     if float(occupancy.max()) <= level:
         return None
@@ -188,8 +190,6 @@ def training_views(categories, configs: list[VoxelNetConfig], views: int = 5, se
                    progress=None) -> dict[str, VoxelViews]:
     """Partial views of every training instance of ``categories`` (views 0..views-1 of the view
     sphere under ``seed``, default sensor noise), voxelised for each of ``configs``: {name: views}."""
-    from dexfg_framework.objects.scan import scan_view
-
     inputs: dict[str, list[np.ndarray]] = {c.name: [] for c in configs}
     targets: dict[str, list[np.ndarray]] = {c.name: [] for c in configs}
     sources: list[str] = []
@@ -259,8 +259,6 @@ def train_voxel_net(cfg: VoxelNetConfig, data: VoxelViews, steps: int = 1500, ba
 
 def save_voxel_net(path: str | Path, trained: TrainedVoxelNet, extra: dict | None = None) -> Path:
     """Write a completer (safetensors, with its config and training record) atomically."""
-    from safetensors.torch import save_file
-
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     meta = {"format": FORMAT, "format_version": str(FORMAT_VERSION), "config": json.dumps(asdict(trained.net.cfg)),
@@ -273,9 +271,6 @@ def save_voxel_net(path: str | Path, trained: TrainedVoxelNet, extra: dict | Non
 
 def load_voxel_net(path: str | Path) -> TrainedVoxelNet:
     """Read a file written by :func:`save_voxel_net` (nothing is unpickled)."""
-    from safetensors import SafetensorError, safe_open
-    from safetensors.torch import load_file
-
     path = Path(path)
     if not path.is_file():
         raise DexfgError(f"{path}: voxel completer file not found")
