@@ -19,13 +19,13 @@ from typing import TYPE_CHECKING, Any, Literal
 
 import torch
 from safetensors import SafetensorError, safe_open
-from safetensors.torch import load_file, save_file
+from safetensors.torch import load_file
 
-from dexfg_framework.atomic import atomic_path
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.nets.features import RefineFeatures
 from dexfg_framework.nets.grasp import GraspCoder
 from dexfg_framework.nets.networks import GraspCVAE, RefineConfig, RefineNet, SamplerConfig
+from dexfg_framework.tensorfile import save_module
 
 if TYPE_CHECKING:
     from dexfg_framework.hands.model import HandModel
@@ -60,16 +60,11 @@ class NetFile:
 def save_net(path: str | Path, kind: Kind, net: torch.nn.Module, model: HandModel, categories: list[str],
              info: dict) -> Path:
     """Write ``net`` and its metadata to ``path`` atomically."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     meta = {"format": FORMAT, "format_version": str(FORMAT_VERSION), "kind": kind, "hand": model.name,
             "hand_spec_hash": model.description.spec_hash(), "joints": json.dumps(model.actuated_joint_names),
             "categories": json.dumps(categories), "config": json.dumps(asdict(net.cfg)),  # type: ignore[call-overload]
             "info": json.dumps(info)}
-    tensors = {k: v.detach().cpu().contiguous() for k, v in net.state_dict().items()}
-    with atomic_path(path) as tmp:
-        save_file(tensors, str(tmp), metadata=meta)
-    return path
+    return save_module(path, net, meta)
 
 
 def read_metadata(path: str | Path) -> dict:

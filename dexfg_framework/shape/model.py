@@ -22,7 +22,7 @@ from pathlib import Path
 import torch
 from torch import Tensor, nn
 
-from dexfg_framework.atomic import atomic_path
+from dexfg_framework.tensorfile import read_tensors, save_module
 from dexfg_framework.errors import DexfgError
 
 FORMAT = "dexfg-shape-model"
@@ -149,33 +149,18 @@ class ShapeModel(nn.Module):
     # ------------------------------------------------------------------ files
     def save(self, path: str | Path, extra: dict | None = None) -> Path:
         """Write the weights and their metadata to a safetensors file, atomically."""
-        from safetensors.torch import save_file  # lazy: only when weights are read or written
-
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
         meta = {"format": FORMAT, "format_version": str(FORMAT_VERSION), "config": json.dumps(asdict(self.cfg)),
                 "scale": repr(self.scale), "instances": json.dumps(self.instances),
                 "info": json.dumps({**self.info, **(extra or {})})}
-        tensors = {k: v.detach().cpu().contiguous() for k, v in self.state_dict().items()}
-        with atomic_path(path) as tmp:
-            save_file(tensors, str(tmp), metadata=meta)
-        return path
+        return save_module(path, self, meta)
 
     @classmethod
     def load(cls, path: str | Path, device="cpu") -> ShapeModel:
         """Read a file written by :meth:`save` (safetensors: no code is unpickled)."""
-        from safetensors import SafetensorError  # lazy: only when weights are read or written
-        from safetensors.torch import load_file, safe_open
-
         path = Path(path)
         if not path.is_file():
             raise DexfgError(f"shape model file {path} not found (train one with `dexfg train shape`)")
-        try:
-            with safe_open(str(path), framework="pt") as f:
-                meta = f.metadata() or {}
-            tensors = load_file(str(path), device=str(device))
-        except (SafetensorError, OSError, ValueError) as e:
-            raise DexfgError(f"{path}: not a readable safetensors shape model ({e})") from None
+        meta, tensors = read_tensors(path, "shape model", device)
         if meta.get("format") != FORMAT:
             raise DexfgError(f"{path}: metadata 'format' is {meta.get('format')!r}, expected {FORMAT!r}")
         if meta.get("format_version") != str(FORMAT_VERSION):

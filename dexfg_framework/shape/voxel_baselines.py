@@ -34,14 +34,12 @@ from pathlib import Path
 import numpy as np
 import torch
 import trimesh
-from safetensors import SafetensorError, safe_open
-from safetensors.torch import load_file, save_file
 from scipy.ndimage import binary_fill_holes
 from torch import nn
 
-from dexfg_framework.atomic import atomic_path
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.objects.scan import scan_view
+from dexfg_framework.tensorfile import read_tensors, save_module
 
 FORMAT = "dexfg-voxel-completer"
 FORMAT_VERSION = 1
@@ -259,14 +257,9 @@ def train_voxel_net(cfg: VoxelNetConfig, data: VoxelViews, steps: int = 1500, ba
 
 def save_voxel_net(path: str | Path, trained: TrainedVoxelNet, extra: dict | None = None) -> Path:
     """Write a completer (safetensors, with its config and training record) atomically."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     meta = {"format": FORMAT, "format_version": str(FORMAT_VERSION), "config": json.dumps(asdict(trained.net.cfg)),
             "info": json.dumps({**trained.info, **(extra or {})})}
-    tensors = {k: v.detach().cpu().contiguous() for k, v in trained.net.state_dict().items()}
-    with atomic_path(path) as tmp:
-        save_file(tensors, str(tmp), metadata=meta)
-    return path
+    return save_module(path, trained.net, meta)
 
 
 def load_voxel_net(path: str | Path) -> TrainedVoxelNet:
@@ -274,12 +267,7 @@ def load_voxel_net(path: str | Path) -> TrainedVoxelNet:
     path = Path(path)
     if not path.is_file():
         raise DexfgError(f"{path}: voxel completer file not found")
-    try:
-        with safe_open(str(path), framework="pt") as f:
-            meta = f.metadata() or {}
-        tensors = load_file(str(path))
-    except (SafetensorError, OSError, ValueError) as e:
-        raise DexfgError(f"{path}: not a readable safetensors voxel completer ({e})") from None
+    meta, tensors = read_tensors(path, "voxel completer")
     if meta.get("format") != FORMAT or meta.get("format_version") != str(FORMAT_VERSION):
         raise DexfgError(f"{path}: metadata format {meta.get('format')!r} version {meta.get('format_version')!r} "
                          f"is not a {FORMAT!r} version {FORMAT_VERSION} file")
