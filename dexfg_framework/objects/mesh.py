@@ -167,6 +167,9 @@ class ObjectMesh:
     scale: float = 1.0
     #: where a mesh given as a file came from (see :func:`mesh_instance`); empty for registered instances
     source: dict = field(default_factory=dict)
+    #: the factor that takes it into its category's shape space, found when it was placed (an object
+    #: outside the training sizes); None: the correspondence takes it from the size range
+    shape_scale: float | None = None
     _samples: dict = field(default_factory=dict, repr=False)
     _grids: dict = field(default_factory=dict, repr=False)
 
@@ -186,7 +189,8 @@ class ObjectMesh:
         return ObjectMesh(f"{self.name}", self.mesh.copy().apply_scale(s), self.category, self.index,
                           {k: v * s for k, v in self.keypoints.items()},
                           {k: Region(r.name, tuple(sv(v) for v in r.volumes)) for k, r in self.regions.items()},
-                          dict(self.params), list(self.warnings), self.scale * s)
+                          dict(self.params), list(self.warnings), self.scale * s, dict(self.source),
+                          None if self.shape_scale is None else self.shape_scale / s)
 
     def sample_surface(self, n: int = 2048, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """(n, 3) points uniformly on the surface by area and their (n, 3) outward normals."""

@@ -10,7 +10,10 @@ Size: a real object's size is kept (a grasp on a resized mug is not a grasp on t
 shape model's codes carry size, so scale is not fitted; what is found is the file's unit: the first
 among metres, millimetres, centimetres and inches under which the mesh's diagonal comes nearest
 the middle of the category's size range (its instances' diagonals; a diagonal outside the range
-widened by half on each side is reported).
+widened by half on each side is reported). An object outside the range itself is fitted scaled
+into it about the category origin (:func:`~.correspond.shape_scale`, as the correspondence does),
+so a mini hammer is laid along a whole hammer rather than onto its head end; the placement
+returned is at the object's own size.
 
 Starts: the mesh's principal axes laid onto the template's, under each of the cube's 24 rotations
 (the axes' order and signs are unknown, and a short or round part swaps them); each start is
@@ -23,6 +26,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
 import math
 import time
 from dataclasses import dataclass, field
@@ -39,9 +43,12 @@ from dexfg_framework.geometry.sdf import mesh_signed_distance
 from dexfg_framework.objects.mesh import (ObjectMesh, cached_arrays, check_extent, content_key, load_mesh_file,
                                           name_file_object)
 from dexfg_framework.shape.complete import CompletionConfig, _fit, _PlacedShape, _point_to_plane_step
+from dexfg_framework.shape.correspond import category_size_range, shape_scale
 from dexfg_framework.shape.model import ShapeModel
 from dexfg_framework.shape.train import clamp
 
+
+log = logging.getLogger(__name__)
 
 #: file units tried, in this order: metres, millimetres, centimetres, inches (file unit -> metres)
 UNITS = {"m": 1.0, "mm": 0.001, "cm": 0.01, "in": 0.0254}
@@ -74,6 +81,9 @@ class CanonicaliseConfig:
     lr_rotation: float = 1e-2
     lr_translation: float = 1e-3
     range_widening: float = 1.5  # the size range: instances' diagonals / this .. * this
+    lr_shape_scale: float = 5e-3  # outside the size range: the shape scale is fitted from the nearer end
+    w_reverse: float = 1.0  # outside the size range: the model's surface held to the mesh's (a two-way fit)
+    box_margin: float = 0.5
     seed: int = 0
 
 
@@ -111,10 +121,11 @@ class Canonicalisation:
     unit: str = "m"
     unit_in_range: bool = True
     history: list[float] = field(default_factory=list)
+    shape_scale: float = 1.0  # the object was fitted scaled by this (outside the size range)
 
     def summary(self) -> dict:
         out = {"placement": self.best.as_dict(), "unit": self.unit, "unit_in_size_range": self.unit_in_range,
-               "starts": self.starts, "seconds": round(self.seconds, 2)}
+               "shape_scale": round(self.shape_scale, 6), "starts": self.starts, "seconds": round(self.seconds, 2)}
         if self.runner_up is not None:
             out["runner_up"] = {**self.runner_up.as_dict(),
                                 "angle_to_best_deg": round(rotation_deg(self.best.rotation, self.runner_up.rotation), 2)}
@@ -199,6 +210,29 @@ def _sdf_samples_of(mesh: trimesh.Trimesh, cfg: CanonicaliseConfig) -> tuple[np.
     return np.concatenate([near, surf]), sdf
 
 
+def _box_samples_of(mesh: trimesh.Trimesh, cfg: CanonicaliseConfig) -> tuple[np.ndarray, np.ndarray]:
+    """(N, 3) points spread through the mesh's box widened by ``cfg.box_margin`` of its extents on
+    each side, and (N,) the mesh's signed distance there (metres)."""
+    rng = np.random.default_rng(cfg.seed + 3)
+    lo, hi = mesh.bounds
+    pad = (hi - lo) * cfg.box_margin
+    pts = rng.uniform(lo - pad, hi + pad, size=(cfg.sdf_samples, 3))
+    return pts, mesh_signed_distance(pts, mesh.vertices, mesh.faces)
+
+
+def _placement(shape: _PlacedShape, res: float, u: float, k_shape: float) -> tuple[Placement, float]:
+    """The file -> category placement of a fitted shape (file unit ``u``, fitted at shape scale
+    ``k_shape``; ``res`` its residual there) and the shape scale it ends at."""
+    P = shape.pose_matrix()  # canonical -> file, scale in the rotation block
+    s = float(np.cbrt(np.linalg.det(P[:3, :3])))
+    Rc = P[:3, :3] / s
+    if k_shape == 1.0:  # canonical -> metres: y_m = s Rc x + p, y_m = u y_file: x = (u / s) Rc^T y_file - Rc^T p / s
+        return Placement(u / s, Rc.T, -Rc.T @ P[:3, 3] / s, res), 1.0
+    # fitted at y_m = u k y_file (k: k_shape), the object stands in the shape space at k / s of its
+    # size; brought back to its own size about the origin: x = u Rc^T y_file - Rc^T p / k
+    return Placement(u, Rc.T, -Rc.T @ P[:3, 3] / k_shape, res / k_shape), k_shape / s
+
+
 def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Trimesh,
                  size_range: tuple[float, float], cfg: CanonicaliseConfig = CanonicaliseConfig()) -> Canonicalisation:
     """Place ``mesh`` (any pose, in metres, millimetres, centimetres or inches) in the category frame
@@ -208,7 +242,9 @@ def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Tri
     lo, hi = size_range
     unit, u, in_range = file_unit(float(np.linalg.norm(mesh.extents)),
                                   (lo / cfg.range_widening, hi * cfg.range_widening))
-    mesh = mesh.copy().apply_scale(u)  # metres from here on; the unit goes back into the placement
+    k_shape = shape_scale(float(np.linalg.norm(mesh.extents)) * u, size_range)
+    # metres (times the shape scale) from here on; the unit goes back into the placement, k_shape comes out
+    mesh = mesh.copy().apply_scale(u * k_shape)
     n_starts, chosen = _best_starts(mesh, template, cfg)
     y, sdf = _sdf_samples_of(mesh, cfg)
     norm = model.scale
@@ -218,16 +254,26 @@ def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Tri
     codes = model.codes.detach()
     code_mean, code_std = codes.mean(0), codes.std(0).clamp_min(1e-4)
     gen = torch.Generator().manual_seed(cfg.seed)
+    outside = k_shape != 1.0
+    if outside:
+        box_n, box_sdf_n = (torch.as_tensor(a / norm, dtype=model.codes.dtype, device=model.codes.device)
+                            for a in _box_samples_of(mesh, cfg))
 
     def objective(shape: _PlacedShape):
         idx = torch.randint(0, len(y_n), (min(cfg.batch, len(y_n)),), generator=gen)
         pred = shape.sdf(y_n[idx])
         l_sdf = (clamp(pred, delta) - clamp(sdf_n[idx], delta)).abs().mean()
         z = (shape.code - code_mean) / code_std
-        return l_sdf + cfg.w_code * z.pow(2).mean(), {"sdf": float(l_sdf.detach())}
+        loss = l_sdf + cfg.w_code * z.pow(2).mean()
+        if outside:  # the other way too: where the placed model has its surface, the mesh must have one
+            jdx = torch.randint(0, len(box_n), (min(cfg.batch, len(box_n)),), generator=gen)
+            w = (1 - shape.sdf(box_n[jdx]).abs() / delta).clamp_min(0)
+            loss = loss + cfg.w_reverse * (w * clamp(box_sdf_n[jdx], delta).abs()).sum() / w.sum().detach().clamp_min(1.0)
+        return loss, {"sdf": float(l_sdf.detach())}
 
+    # in range the unit is the scale: size stays the object's own
     fit_cfg = CompletionConfig(lr_code=cfg.lr_code, lr_rotation=cfg.lr_rotation, lr_translation=cfg.lr_translation,
-                               lr_scale=0.0)  # the unit is the scale: size stays the object's own
+                               lr_scale=cfg.lr_shape_scale if outside else 0.0)
     for p in model.parameters():
         p.requires_grad_(False)
     def residual(shape: _PlacedShape) -> float:
@@ -257,11 +303,7 @@ def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Tri
     results.sort(key=lambda r: r[0])
 
     def placement(res: float, shape: _PlacedShape) -> Placement:
-        P = shape.pose_matrix()  # canonical -> file, scale in the rotation block
-        s = float(np.cbrt(np.linalg.det(P[:3, :3])))
-        Rc = P[:3, :3] / s
-        # canonical -> metres: y_m = s Rc x + p, and y_m = u y_file, so x = (u / s) Rc^T y_file - Rc^T p / s
-        return Placement(u / s, Rc.T, -Rc.T @ P[:3, 3] / s, res)
+        return _placement(shape, res, u, k_shape)[0]
 
     best = placement(results[0][0], results[0][1])
     runner = None
@@ -271,13 +313,8 @@ def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Tri
             runner = other
             break
     return Canonicalisation(best, runner, results[0][1].code.detach().clone(), n_starts,
-                            time.perf_counter() - start_time, unit, in_range, results[0][2])
-
-
-def category_size_range(category) -> tuple[float, float]:
-    """(smallest, largest) bounding-box diagonal of a category's training instances, metres."""
-    d = [category.instance(i).diagonal for i in category.train_indices] or [category.instance(0).diagonal]
-    return min(d), max(d)
+                            time.perf_counter() - start_time, unit, in_range, results[0][2],
+                            _placement(results[0][1], results[0][0], u, k_shape)[1])
 
 
 def auto_mesh_instance(path, category, cfg: CanonicaliseConfig = CanonicaliseConfig()):
@@ -285,6 +322,7 @@ def auto_mesh_instance(path, category, cfg: CanonicaliseConfig = CanonicaliseCon
     cached by the file's content, the shape model file and the settings). Returns (ObjectMesh,
     summary): the summary is what was found (placement, unit, residual, runner-up)."""
     mesh, warnings = load_mesh_file(path, check_size=False)
+    n_read = len(warnings)  # those are logged already
     weights = category.weights_path("shape_model")
     if weights is None:
         raise DexfgError(f"{path}: category {category.name!r} has no shape model to find the mesh's frame with; "
@@ -295,7 +333,7 @@ def auto_mesh_instance(path, category, cfg: CanonicaliseConfig = CanonicaliseCon
         c = canonicalise(mesh, ShapeModel.load(weights), category.instance(0).mesh, category_size_range(category), cfg)
         return {"matrix": c.best.matrix(), "summary": np.array(json.dumps(c.summary()))}
 
-    found = cached_arrays("placements", content_key([mesh], f"{cfg},v1", h), build)
+    found = cached_arrays("placements", content_key([mesh], f"{cfg},v5", h), build)
     summary = json.loads(str(found["summary"]))
     placed = mesh.copy()
     placed.apply_transform(found["matrix"])
@@ -303,5 +341,12 @@ def auto_mesh_instance(path, category, cfg: CanonicaliseConfig = CanonicaliseCon
     if not summary["unit_in_size_range"]:
         warnings.append(f"{Path(path).name}: no unit puts it within the size range of {category.name!r}; "
                         f"taken as {summary['unit']}")
-    obj = ObjectMesh("", placed, category.name, -1, warnings=warnings)
-    return name_file_object(obj, path, {"placement": "auto", **summary["placement"], "unit": summary["unit"]}), summary
+    if summary["shape_scale"] != 1.0:
+        warnings.append(f"{Path(path).name}: {'smaller' if summary['shape_scale'] > 1 else 'larger'} than every "
+                        f"training instance of {category.name!r} (diagonal {float(np.linalg.norm(placed.extents)):.3f} m); "
+                        f"matched to the category scaled by {summary['shape_scale']:.3f}, grasped at its own size")
+    for w in warnings[n_read:]:
+        log.warning(w)
+    obj = ObjectMesh("", placed, category.name, -1, warnings=warnings, shape_scale=summary["shape_scale"])
+    return name_file_object(obj, path, {"placement": "auto", **summary["placement"], "unit": summary["unit"],
+                                        "shape_scale": summary["shape_scale"]}), summary

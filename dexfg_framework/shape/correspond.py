@@ -6,6 +6,13 @@ surface samples, then a few steps of local refinement on the surface). Contact d
 (the paper's step 4) carries every per-point field of a demonstration's contact maps (contact
 value, knuckle-level segment label, anchor label and distance) from the template instance to
 another instance this way.
+
+Size: the model's codes carry size, so it cannot represent an object much smaller or larger than
+every training instance (a mini hammer half the template's length fits as the head end of a long
+one, and the demonstration's handle contact finds no counterpart). Such an object (a mesh from a
+file whose diagonal is outside the training instances' range) is taken into the shape space by the
+uniform scale about the category origin that brings its diagonal to the range's nearer end, for
+the correspondence only: the points it returns are on the object at its own size.
 """
 from __future__ import annotations
 
@@ -29,22 +36,41 @@ if TYPE_CHECKING:
     from dexfg_framework.objects.mesh import ObjectMesh
 
 
+def category_size_range(category: Category) -> tuple[float, float]:
+    """(smallest, largest) bounding-box diagonal of a category's training instances, metres."""
+    d = [category.instance(i).diagonal for i in category.train_indices] or [category.instance(0).diagonal]
+    return min(d), max(d)
+
+
+def shape_scale(diagonal: float, size_range: tuple[float, float] | None) -> float:
+    """The factor that brings an object of bounding-box ``diagonal`` (metres) into a shape model's
+    ``size_range`` of diagonals: 1 inside it, else (nearer end) / diagonal."""
+    if size_range is None:
+        return 1.0
+    lo, hi = size_range
+    return float(min(max(diagonal, lo), hi) / diagonal)
+
+
 class Correspondence:
     """Correspondence between instances of one category through a trained :class:`ShapeModel`.
 
     Codes of training instances come from the model; any other instance (a test instance, a
-    mesh from a file already in the category frame) gets one inferred once and kept.
+    mesh from a file already in the category frame) gets one inferred once and kept, on the object
+    scaled into the shape space: by its own ``shape_scale`` (found when it was placed), else by
+    :func:`shape_scale` into ``size_range`` (the training instances' diagonals; None: never scaled).
     """
 
     def __init__(self, model: ShapeModel, n_candidates: int = 30_000, infer_steps: int = 400, seed: int = 0,
-                 template=None):
+                 template=None, size_range: tuple[float, float] | None = None):
         self.model = model.eval()
         # the template instance (an ObjectMesh): box and registration warp priors lay new shapes onto it
         self.template = template
         self.n_candidates = n_candidates
         self.infer_steps = infer_steps
         self.seed = seed
+        self.size_range = size_range
         self._codes: dict[str, torch.Tensor] = {}
+        self._scales: dict[str, float] = {}  # object name -> its shape scale (inferred codes only)
         self._surface: dict[str, tuple[np.ndarray, np.ndarray, cKDTree]] = {}
 
     @classmethod
@@ -54,12 +80,14 @@ class Correspondence:
             raise DexfgError(f"category {category.name!r} has no shape model (category.yaml weights.shape_model); "
                              f"train one with `dexfg train shape --category {category.name}`")
         kw.setdefault("template", category.instance(0))
+        kw.setdefault("size_range", category_size_range(category))
         return cls(ShapeModel.load(path), **kw)
 
     def remember_code(self, name: str, code: torch.Tensor) -> None:
         """Use ``code`` for the object called ``name`` (a shape whose code is already known, such as a
         completion's) instead of inferring one."""
         self._codes[name] = code.detach()
+        self._scales.pop(name, None)
         self._surface.pop(name, None)
 
     def code(self, obj: ObjectMesh) -> torch.Tensor:
@@ -69,9 +97,17 @@ class Correspondence:
         if obj.index >= 0 and obj.name in self.model.instances:  # a registered training instance, not a file of that name
             c = self.model.codes[self.model.instances.index(obj.name)].detach()
         else:
-            c = self._inferred_code(obj)
+            self._scales[obj.name] = (shape_scale(obj.diagonal, self.size_range) if obj.shape_scale is None
+                                      else obj.shape_scale)
+            c = self._inferred_code(obj.scaled(self._scales[obj.name]))
         self._codes[obj.name] = c
         return c
+
+    def scale_of(self, obj: ObjectMesh) -> float:
+        """The factor ``obj``'s points are multiplied by before the warp (:func:`shape_scale`; 1 for
+        training instances and given codes)."""
+        self.code(obj)
+        return self._scales.get(obj.name, 1.0)
 
     def _inferred_code(self, obj) -> torch.Tensor:
         """Infer ``obj``'s code (deterministic under the seed), memoised on disk (DEXFG_CACHE/codes)
@@ -96,7 +132,7 @@ class Correspondence:
     def to_template(self, obj: ObjectMesh, points: np.ndarray) -> np.ndarray:
         """(N, 3) surface points of ``obj`` (metres) -> (N, 3) template-space points (normalised units)."""
         code = self.code(obj)
-        x = torch.as_tensor(np.asarray(points), dtype=torch.float32)
+        x = torch.as_tensor(np.asarray(points) * self.scale_of(obj), dtype=torch.float32)
         with torch.no_grad():
             return self.model.to_template(x, code).numpy()
 
@@ -119,13 +155,14 @@ class Correspondence:
     def _refine(self, obj, x: np.ndarray, u: np.ndarray, steps: int) -> np.ndarray:
         """Move ``x`` along ``obj``'s surface to bring W(x) closer to ``u`` (projected gradient)."""
         code = self.code(obj)
+        k = self.scale_of(obj)
         target = torch.as_tensor(u, dtype=torch.float32)
         xt = torch.as_tensor(x, dtype=torch.float32)
         step = 0.002  # metres per iteration at most
         best = xt.clone()
 
         def warped(p):
-            return self.model.to_template(p, code)
+            return self.model.to_template(p * k, code)
 
         with torch.no_grad():
             best_err = (warped(xt) - target).norm(dim=-1)
@@ -137,7 +174,7 @@ class Correspondence:
                 better = err < best_err
                 best[better], best_err[better] = xt[better], err[better]
                 n = g.norm(dim=-1, keepdim=True).clamp_min(1e-9)
-                move = g / n * torch.minimum(err[:, None] * self.model.scale, torch.full_like(n, step))
+                move = g / n * torch.minimum(err[:, None] * self.model.scale / k, torch.full_like(n, step))
                 moved = (xt - move).numpy()
             xt = torch.as_tensor(trimesh.proximity.closest_point(obj.mesh, moved)[0], dtype=torch.float32)
         with torch.no_grad():

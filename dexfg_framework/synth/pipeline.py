@@ -167,6 +167,10 @@ class Synthesizer:
         t0 = time.perf_counter()
         obj = instance if isinstance(instance, ObjectMesh) else self.category.instance(instance)
         maps = self.contact_for(obj)
+        if not maps.object_in_contact.any():
+            raise DexfgError(f"{obj.source.get('source', obj.name)}: the demonstration's contact finds no counterpart "
+                             f"on it through the {self.category.name} shape model (is it a {self.category.name}? "
+                             f"is it placed in the category frame? see `dexfg categories align`); no grasp written")
         t_contact = time.perf_counter()
         q0, map_info = self.initial_grasp()
         t_map = time.perf_counter()
@@ -176,7 +180,7 @@ class Synthesizer:
         W0[:, :3, 3] *= self.scale
         if maps is not self.maps:  # carry the palm with the contact: shift by the contact centroid's move
             c_src = self.maps.object_points[self.maps.object_in_contact].mean(0)
-            c_dst = maps.object_points[maps.object_in_contact].mean(0) if maps.object_in_contact.any() else c_src
+            c_dst = maps.object_points[maps.object_in_contact].mean(0)
             W0[0, :3, 3] += torch.as_tensor((c_dst - c_src) * self.scale)
         target = target.to(on)
         problem = PlanProblem(self.model, target, q0.double().to(on), W0.to(on), self.human,
@@ -189,7 +193,8 @@ class Synthesizer:
                 "planner": self.cfg.planner, "mapping": map_info, "demo_wrist": pose_record(W0)}
         if obj.index < 0:  # a mesh file: the dataset keeps a copy (evaluated from it) and the code it was given
             base["object"] = {"mesh": object_file(obj.name), **obj.source,
-                              "shape_code": [float(x) for x in self.correspondence.code(obj)]}
+                              "shape_code": [float(x) for x in self.correspondence.code(obj)],
+                              "shape_scale": round(self.correspondence.scale_of(obj), 6)}
         records = []
         t_refine = 0.0
         for k, (key, g) in enumerate(zip(self.record_keys(obj.name), planned)):

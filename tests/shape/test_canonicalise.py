@@ -14,6 +14,7 @@ from support import run_dexfg
 from dexfg_framework.registry import get_registry
 from dexfg_framework.shape.canonicalise import (UNITS, canonicalise, category_size_range, file_unit,
                                                 rotation_deg)
+from dexfg_framework.shape.correspond import shape_scale
 from dexfg_framework.shape.model import ShapeModel
 
 
@@ -92,3 +93,51 @@ def test_nine_of_ten_random_poses_come_back(category):
         found = canonicalise(mesh, model, cat.instance(0).mesh, category_size_range(cat))
         good += rotation_deg(found.best.rotation, R.T) < 5.0 and found.best.scale == pytest.approx(units[k % 4])
     assert good >= 9
+
+
+def small_hammer():
+    """A held-out hammer at 0.55 of its size (about the category origin): smaller than every
+    training instance, as a mini hammer is. Returns (category, ObjectMesh as a file object)."""
+    from dexfg_framework.objects.mesh import ObjectMesh
+
+    cat = get_registry(load_entrypoints=False).category("hammer")
+    obj = cat.instance(cat.test_indices[0])
+    return cat, ObjectMesh("small_hammer", obj.mesh.copy().apply_scale(0.55), "hammer", -1)
+
+
+def test_shape_scale_brings_a_diagonal_to_the_nearer_end_of_the_range():
+    assert shape_scale(0.3, (0.2, 0.4)) == 1.0 and shape_scale(0.3, None) == 1.0
+    assert shape_scale(0.1, (0.2, 0.4)) == pytest.approx(2.0) and shape_scale(0.8, (0.2, 0.4)) == pytest.approx(0.5)
+
+
+def test_an_object_smaller_than_the_category_is_placed_along_it_at_its_own_size():
+    """Fitted as a whole hammer (scaled into the shape space), not as the head end of a long one;
+    placed at its own size, the unit still found."""
+    torch.set_num_threads(1)
+    cat, small = small_hammer()
+    model = ShapeModel.load(cat.weights_path("shape_model"))
+    lo, hi = category_size_range(cat)
+    assert small.diagonal < lo
+    mesh, R, _ = posed(small.mesh, 4, UNITS["mm"])
+    found = canonicalise(mesh, model, cat.instance(0).mesh, (lo, hi))
+    assert found.unit == "mm" and found.best.scale == pytest.approx(UNITS["mm"])
+    assert rotation_deg(found.best.rotation, R.T) < 10.0  # (5.8: a roll about the handle; in range: under 5)
+    assert found.shape_scale > 1.3  # taken up into the shape space (the fit, not the size range, says how far)
+    back = mesh.vertices @ found.best.matrix()[:3, :3].T + found.best.matrix()[:3, 3]
+    assert np.abs(back.min(0) - small.mesh.bounds[0]).max() < 0.1 * small.diagonal  # the handle's end at the origin
+
+
+def test_contact_carries_onto_an_object_smaller_than_the_category():
+    """The demonstration's handle contact lands on the small hammer's handle (through the shape
+    space); unscaled it misses the object almost entirely."""
+    from dexfg_framework.shape.correspond import Correspondence, diffuse_contact
+    from dexfg_framework.synth.pipeline import Synthesizer
+
+    torch.set_num_threads(1)
+    cat, small = small_hammer()
+    syn = Synthesizer("shadow", "hammer", registry=get_registry(load_entrypoints=False))
+    maps = diffuse_contact(syn.maps, syn.demo.object, small, Correspondence.for_category(cat))
+    assert maps.object_in_contact.sum() >= 0.5 * syn.maps.object_in_contact.sum()
+    x = maps.object_points[maps.object_in_contact][:, 0]
+    length = small.mesh.bounds[1, 0] - small.mesh.bounds[0, 0]
+    assert np.median(x) < 0.4 * length  # on the handle, near its end, as demonstrated

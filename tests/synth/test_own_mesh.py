@@ -38,6 +38,7 @@ def test_synth_on_a_mesh_file_writes_a_dataset_that_eval_reads(mug_file, tmp_pat
     assert obj["source"] == str(mug_file.resolve()) and len(obj["sha256"]) == 64 and len(obj["shape_code"]) > 0
     # no placement given: found automatically; the file is already in the mug frame, so it stays
     assert obj["placement"] == "auto" and obj["unit"] == "m" and "placed in the mug frame automatically" in r.stderr
+    assert obj["shape_scale"] == 1.0  # a mug of the category's size: matched as it is
     copy, _ = load_mesh_file(out / obj["mesh"])  # the dataset holds the mesh it was made on
     assert np.allclose(copy.bounds, load_mesh_file(mug_file)[0].bounds, atol=0.004)
     manifest = json.loads((out / "manifest.json").read_text())
@@ -127,3 +128,24 @@ def test_bad_extends_packages_are_reported_by_file_and_line(mug_file, tmp_path):
     env = dict(os.environ, DEXFG_CATEGORY_PATH=str(typo))
     r = run_dexfg(["categories", "show", "mug", "--json"], env=env)  # the rest still works, the problem is said
     assert r.returncode == 0 and "mugg" in r.stderr and json.loads(r.stdout)["instances"] == 20
+
+
+def test_an_object_the_contact_finds_nothing_on_is_refused_clearly(mug_file, tmp_path, monkeypatch):
+    """A mesh the demonstration's contact does not reach (outside the category's shapes, or badly
+    placed) is named, and gets no record, rather than a grasp of empty air."""
+    from dataclasses import replace
+
+    from dexfg_framework.synth.pipeline import Synthesizer
+
+    real = Synthesizer.contact_for
+
+    def nothing_in_contact(self, obj):
+        maps = real(self, obj)
+        return replace(maps, object_in_contact=np.zeros_like(maps.object_in_contact))
+
+    monkeypatch.setattr(Synthesizer, "contact_for", nothing_in_contact)
+    out = tmp_path / "ds"
+    r = run_dexfg(["synth", *TINY, "--mesh", str(mug_file), "--mesh-scale", "1", "--out", str(out)])
+    assert r.returncode != 0 and "Traceback" not in r.stderr
+    assert str(mug_file.resolve()) in r.stderr and "finds no counterpart" in r.stderr
+    assert not (out / "shards").exists() or not any(p.read_text() for p in (out / "shards").glob("*.jsonl"))
