@@ -95,7 +95,7 @@ def cmd_complete(args) -> int:
     from dexfg_framework.objects.cloud import camera_frame_points, camera_pose_of, read_cloud
     from dexfg_framework.shape.complete import CompletionConfig, complete_shape
     from dexfg_framework.shape.evaluate import completion_metrics
-    from dexfg_framework.shape.model import ShapeModel
+    from dexfg_framework.shape.model import category_shape_model
 
     out = Path(args.out)
     if out.suffix.lower() not in _MESH_SUFFIXES:
@@ -105,11 +105,7 @@ def cmd_complete(args) -> int:
     apply_threads(args)
     cloud = read_cloud(args.points)
     cat = registry("categories").category(args.category)
-    weights = cat.weights_path("shape_model")
-    if weights is None:
-        raise DexfgError(f"category {cat.name!r} has no shape model; train one with "
-                         f"`dexfg train shape --category {cat.name}`")
-    model = ShapeModel.load(weights)
+    model = category_shape_model(cat)
     # the fit works in the camera frame; a world-frame scan goes there and its result comes back
     camera = camera_pose_of(cloud)
     world = cloud.meta.get("frame") == "world"

@@ -45,6 +45,22 @@ def add_parser(sub) -> None:
     r = ds.add_parser("repair", help="move damaged lines of a dataset's shards to quarantine files (takes the lock)")
     r.add_argument("folder")
     r.set_defaults(func=cmd_repair)
+    formats = ["dexgraspnet", "bodex", "dexfg-authors"]  # synth.formats.FORMATS (not imported at start-up)
+    e = ds.add_parser("export", help="write a dataset in DexGraspNet, BODex or the DexFG authors' format "
+                                     "(frames: docs/datasets.md)")
+    e.add_argument("folder")
+    e.add_argument("--format", required=True, choices=formats)
+    e.add_argument("--out", required=True, help="a new (or empty) folder")
+    e.add_argument("--json", action="store_true")
+    e.set_defaults(func=cmd_export)
+    i = ds.add_parser("import", help="read DexGraspNet, BODex or DexFG-authors grasp files into a DexFG dataset "
+                                     "that `dexfg eval` evaluates")
+    i.add_argument("source", help="the folder of grasp files (.npy)")
+    i.add_argument("--format", required=True, choices=formats)
+    i.add_argument("--hand", required=True)
+    i.add_argument("--category", required=True)
+    i.add_argument("--out", required=True, help="dataset folder (created, or resumed)")
+    i.set_defaults(func=cmd_import)
 
 
 def cmd_synth(args) -> int:
@@ -117,4 +133,23 @@ def cmd_repair(args) -> int:
     with WriterLock(args.folder).acquire() as lock:
         ds = GraspDataset(args.folder, manifest, lock, on_problem=print_problem)
     print(f"{args.folder}: {len(ds)} records; {len(ds.quarantined)} damaged line(s) moved to quarantine")
+    return 0
+
+
+def cmd_export(args) -> int:
+    from dexfg_framework.synth.formats import export_dataset
+
+    res = export_dataset(args.folder, args.format, args.out)
+    if args.json:
+        print(json.dumps(res, indent=2))
+    else:
+        print(f"{args.folder} -> {res['out']}: {res['grasps']} grasps of {res['objects']} objects as {res['format']}")
+    return 0
+
+
+def cmd_import(args) -> int:
+    from dexfg_framework.synth.formats import import_dataset
+
+    ds = import_dataset(args.source, args.format, args.hand, args.category, args.out)
+    print(f"{args.source} -> {args.out}: {len(ds)} grasps of {args.hand} on {args.category} from {args.format}")
     return 0

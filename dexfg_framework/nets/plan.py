@@ -40,7 +40,7 @@ from dexfg_framework.objects.mesh import ObjectMesh
 from dexfg_framework.shape.complete import Completion, CompletionConfig, complete_shape
 from dexfg_framework.shape.correspond import diffuse_contact
 from dexfg_framework.shape.evaluate import completion_metrics
-from dexfg_framework.shape.model import ShapeModel
+from dexfg_framework.shape.model import category_shape_model
 from dexfg_framework.sim.refine import RefineConfig as SimRefineConfig, RefineResult, refine_grasp
 from dexfg_framework.synth.dataset import GraspDataset
 from dexfg_framework.synth.pipeline import Synthesizer, joint_records, pose_record, refined_record
@@ -198,7 +198,7 @@ def complete_cloud(cloud: CloudFile, category, config: dict) -> tuple[Completion
     """The shape completion of ``cloud`` (``config``: seed, iterations) and the (4, 4) pose camera
     frame -> the cloud's frame."""
     points, to_cloud = camera_frame_points(cloud)
-    shape_model = ShapeModel.load(category.weights_path("shape_model"))
+    shape_model = category_shape_model(category)
     ccfg = CompletionConfig(seed=config.get("seed", 0), **({"iterations": config["iterations"]}
                                                             if config.get("iterations") is not None else {}))
     return complete_shape(points, shape_model, category.instance(0).mesh, ccfg), to_cloud

@@ -11,7 +11,8 @@ from dexfg_framework.errors import DexfgError
 from dexfg_framework.objects.category import CategoryExtension, check_category_folder, extended
 from dexfg_framework.registry.manager import Registry
 from dexfg_framework.shape.train import train_config_for
-from dexfg_framework.specs.load import read_yaml, yaml_line
+from dexfg_framework.shape.model import category_shape_model
+from dexfg_framework.specs.load import dotted, read_yaml, yaml_line
 
 #: Keypoints must lie this close to the surface, metres.
 KEYPOINT_TOLERANCE = 0.001
@@ -45,6 +46,7 @@ def check_category(folder: Path | str, reg: Registry) -> list[str]:
             continue
         if not obj.mesh.is_watertight:
             problems.append(f"{folder}: instance {obj.name}: mesh is not watertight")
+        problems += _region_problems(cat, i, obj, folder)
         names = cat.spec.keypoints
         if i < cat.n_instances - len(cat.added):  # the category's own: every keypoint
             missing = [k for k in names if k not in obj.keypoints]
@@ -58,12 +60,18 @@ def check_category(folder: Path | str, reg: Registry) -> list[str]:
         kp = np.array([obj.keypoints[k] for k in names])
         d = obj.signed_distance_exact(kp)
         for k, dd in zip(names, d):
-            if abs(dd) > KEYPOINT_TOLERANCE:
-                problems.append(f"{folder}: instance {obj.name}: keypoint {k!r} is {abs(dd) * 1000:.1f} mm off "
-                                f"the surface")
+            if not np.isfinite(dd) or abs(dd) > KEYPOINT_TOLERANCE:
+                problems.append(f"{_mesh_field(cat, i, ('keypoints', k)) or folder}: instance {obj.name}: keypoint "
+                                f"{k!r} {[round(float(x), 4) for x in obj.keypoints[k]]} is {abs(dd) * 1000:.1f} mm off the "
+                                f"surface (within {KEYPOINT_TOLERANCE * 1000:g} mm expected)")
     for d in cat.demo_paths() if demos is None else demos:
         try:
             load_demo(d, reg, category=cat)  # the folder need not be installed
+        except DexfgError as e:
+            problems.append(str(e))
+    if cat.weights_path("shape_model") is not None:
+        try:
+            category_shape_model(cat)
         except DexfgError as e:
             problems.append(str(e))
     if cat.spec.shape_training:
@@ -72,3 +80,33 @@ def check_category(folder: Path | str, reg: Registry) -> list[str]:
         except DexfgError as e:
             problems.append(str(e))
     return problems
+
+
+def _mesh_field(cat, i: int, loc: tuple) -> str:
+    """``<category.yaml>: line N meshes[k].<loc>`` for instance ``i`` when it is a mesh instance
+    given in a category.yaml (the category's own or an ``extends:`` package's); "" for a
+    generated one."""
+    n_gen = cat.spec.generator.count if cat.spec.generator else 0
+    if i < n_gen:
+        return ""
+    if i < n_gen + len(cat.spec.meshes):
+        path, k = cat.folder / "category.yaml", i - n_gen
+    else:
+        folder, m, _ = cat.added[i - n_gen - len(cat.spec.meshes)]
+        path, k = folder / "category.yaml", [a[1] for a in cat.added if a[0] == folder].index(m)
+    full = ("meshes", k, *loc)
+    line = yaml_line(read_yaml(path)[1], full)
+    return f"{path}: {f'line {line} ' if line else ''}{dotted(full)}"
+
+
+def _region_problems(cat, i: int, obj, folder) -> list[str]:
+    """Region volumes without a positive size (a generator's, or a mesh instance's)."""
+    out = []
+    for name, region in obj.regions.items():
+        for j, v in enumerate(region.volumes):
+            size = min(v.b) if v.kind == "box" else v.radius
+            if not size > 0:
+                what = f"half sizes {list(v.b)}" if v.kind == "box" else f"radius {v.radius}"
+                out.append(f"{_mesh_field(cat, i, ('regions', name, j)) or folder}: instance {obj.name}: region "
+                           f"{name!r} volume {j} ({v.kind}) has {what}: sizes must be > 0")
+    return out

@@ -115,12 +115,14 @@ class Registry:
         if "hand_folders" not in self._cache:
             import yaml  # lazy: only when names are read from hand.yaml
 
+            from dexfg_framework.specs.load import parse_yaml  # lazy: as yaml
+
             entries = self._folder_entries("hand", "dexfg_register_hands", "DEXFG_HAND_PATH", hand_folders)
             found: dict[str, tuple[str, Path]] = {}
             for plugin, folder in entries:
                 folder = Path(str(folder))
                 try:
-                    name = yaml.safe_load((folder / "hand.yaml").read_text()).get("name")
+                    name = parse_yaml((folder / "hand.yaml").read_text()).get("name")
                 except (OSError, yaml.YAMLError, AttributeError):
                     name = None
                 if not isinstance(name, str) or not name:

@@ -44,7 +44,7 @@ from dexfg_framework.objects.mesh import (ObjectMesh, cached_arrays, check_exten
                                           name_file_object)
 from dexfg_framework.shape.complete import CompletionConfig, _fit, _PlacedShape, _point_to_plane_step
 from dexfg_framework.shape.correspond import category_size_range, shape_scale
-from dexfg_framework.shape.model import ShapeModel
+from dexfg_framework.shape.model import ShapeModel, category_shape_model
 from dexfg_framework.shape.train import clamp
 
 
@@ -327,10 +327,11 @@ def auto_mesh_instance(path, category, cfg: CanonicaliseConfig = CanonicaliseCon
     if weights is None:
         raise DexfgError(f"{path}: category {category.name!r} has no shape model to find the mesh's frame with; "
                          "place it with --mesh-rpy/--mesh-xyz/--mesh-scale")
+    model = category_shape_model(category)
     h = hashlib.sha256(weights.read_bytes())
 
     def build() -> dict:
-        c = canonicalise(mesh, ShapeModel.load(weights), category.instance(0).mesh, category_size_range(category), cfg)
+        c = canonicalise(mesh, model, category.instance(0).mesh, category_size_range(category), cfg)
         return {"matrix": c.best.matrix(), "summary": np.array(json.dumps(c.summary()))}
 
     found = cached_arrays("placements", content_key([mesh], f"{cfg},v5", h), build)

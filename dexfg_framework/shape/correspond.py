@@ -25,10 +25,9 @@ import torch
 from scipy.spatial import cKDTree
 import trimesh
 
-from dexfg_framework.errors import DexfgError
 from dexfg_framework.objects.mesh import cached_arrays, content_key
 from dexfg_framework.shape.infer import infer_code_for_mesh, trained_config
-from dexfg_framework.shape.model import ShapeModel
+from dexfg_framework.shape.model import ShapeModel, category_shape_model
 
 if TYPE_CHECKING:
     from dexfg_framework.contact.extract import ContactMaps
@@ -75,13 +74,10 @@ class Correspondence:
 
     @classmethod
     def for_category(cls, category: Category, **kw) -> Correspondence:
-        path = category.weights_path("shape_model")
-        if path is None:
-            raise DexfgError(f"category {category.name!r} has no shape model (category.yaml weights.shape_model); "
-                             f"train one with `dexfg train shape --category {category.name}`")
+        model = category_shape_model(category)
         kw.setdefault("template", category.instance(0))
         kw.setdefault("size_range", category_size_range(category))
-        return cls(ShapeModel.load(path), **kw)
+        return cls(model, **kw)
 
     def remember_code(self, name: str, code: torch.Tensor) -> None:
         """Use ``code`` for the object called ``name`` (a shape whose code is already known, such as a

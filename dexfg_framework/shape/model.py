@@ -182,3 +182,44 @@ class ShapeModel(nn.Module):
             first = str(e).strip().splitlines()
             raise DexfgError(f"{path}: weights do not match the config ({first[0] if first else e})") from None
         return model.to(device)
+
+
+def own_training_instances(category) -> list[str]:
+    """The names a category's shape model is trained on, in code order: its own training instances
+    (not those an ``extends:`` package adds), the template (instance 0) first."""
+    own = category.n_instances - len(category.added)
+    idx = [i for i in category.train_indices if i < own]
+    if 0 in idx:
+        idx = [0] + [i for i in idx if i != 0]
+    return [category.instance_name(i) for i in idx]
+
+
+def category_shape_model(category, device="cpu") -> ShapeModel:
+    """The shape model named by ``category``'s category.yaml (``weights.shape_model``), checked to be
+    that category's: trained for it (by name) on its own training instances; else a clear error
+    naming both (weights copied from another category, or made before the instances changed)."""
+    path = category.weights_path("shape_model")
+    if path is None:
+        raise DexfgError(f"category {category.name!r} has no shape model (category.yaml weights.shape_model); "
+                         f"train one with `dexfg train shape --category {category.name}`")
+    model = ShapeModel.load(path, device)
+    made_for = model.info.get("category")
+    if made_for is not None and made_for != category.name:
+        raise DexfgError(f"{path}: a shape model trained for category {made_for!r}, not {category.name!r} "
+                         f"(category.yaml weights.shape_model); train one with "
+                         f"`dexfg train shape --category {category.name}`")
+    expected = own_training_instances(category)
+    if model.instances != expected:
+        extra = sorted(set(model.instances) - set(expected))
+        missing = sorted(set(expected) - set(model.instances))
+        raise DexfgError(f"{path}: trained on {len(model.instances)} instances of {made_for or category.name!r}, "
+                         f"but the category's training instances are {len(expected)}"
+                         + (f"; not in the category's: {_few(extra)}" if extra else "")
+                         + (f"; not in the model's: {_few(missing)}" if missing else "")
+                         + ("; the same names in another order" if not extra and not missing else "")
+                         + f"; retrain with `dexfg train shape --category {category.name}`")
+    return model
+
+
+def _few(names: list[str]) -> str:
+    return ", ".join(names[:4]) + (f" and {len(names) - 4} more" if len(names) > 4 else "")

@@ -42,11 +42,22 @@ class GeneratorRef(StrictModel):
 
 
 class VolumeSpec(StrictModel):
+    """A functional region's volume: ``box`` (centre ``a``, half sizes ``b``, ``rpy``), ``sphere``
+    (centre ``a``, ``radius``) or ``capsule`` (from ``a`` to ``b``, ``radius``); metres."""
+
     kind: Literal["box", "sphere", "capsule"]
     a: Vec3 = Field(description="box/sphere centre or capsule start")
-    b: Vec3 = (0.0, 0.0, 0.0)
+    b: Vec3 = Field((0.0, 0.0, 0.0), description="box half sizes or capsule end")
     radius: float = 0.0
     rpy: Vec3 = (0.0, 0.0, 0.0)
+
+    @model_validator(mode="after")
+    def _positive_size(self) -> VolumeSpec:
+        if self.kind == "box" and min(self.b) <= 0:
+            raise ValueError(f"a box region needs half sizes b > 0 (got b = {list(self.b)})")
+        if self.kind in ("sphere", "capsule") and not self.radius > 0:
+            raise ValueError(f"a {self.kind} region needs radius > 0 (got radius = {self.radius})")
+        return self
 
 
 class MeshInstanceSpec(StrictModel):

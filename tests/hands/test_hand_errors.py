@@ -130,3 +130,13 @@ def test_cli_check_lists_problems_without_traceback(hand_copy):
     assert "index_lnk2" in r.stderr and "thumb_lnk1" in r.stderr
     ok = run_dexfg(["hands", "check", str(EXAMPLE_HAND)])
     assert ok.returncode == 0 and ok.stdout.strip().endswith(": ok")
+
+
+def test_a_key_given_twice_is_refused_with_both_lines(hand_copy):
+    f = hand_copy()
+    text = (f / "hand.yaml").read_text()
+    lines = text.splitlines()
+    name_line = next(i for i, line in enumerate(lines) if line.startswith("name:")) + 1
+    (f / "hand.yaml").write_text(text + "name: another_name\n")
+    msg = _problems(f)
+    assert (f"hand.yaml: key 'name' is given twice, on line {name_line} and line {len(lines) + 1}" in msg), msg

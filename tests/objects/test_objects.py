@@ -218,3 +218,60 @@ def test_category_check_reports_bad_shape_training(tmp_path):
     r = run_dexfg(["categories", "check", str(folder)])
     assert r.returncode == 1 and "shape_training.warp_prior: 'sideways' is not one of box, identity, registration" in r.stderr, r.stderr
     assert "Traceback" not in r.stderr
+
+
+def _blocks_copy(tmp_path):
+    import shutil
+
+    folder = tmp_path / "blocks"
+    shutil.copytree(BLOCKS, folder)
+    return folder, folder / "category.yaml"
+
+
+def _line_of(text: str, needle: str, after: int = 0) -> int:
+    return next(i for i, line in enumerate(text.splitlines(), 1) if i > after and needle in line)
+
+
+def test_category_check_refuses_each_validation_gap_with_file_line_and_value(tmp_path):
+    folder, spec = _blocks_copy(tmp_path)
+    text = spec.read_text()
+    # a key given twice: both lines
+    spec.write_text(text + "name: other_blocks\n")
+    r = run_dexfg(["categories", "check", str(folder)])
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert f"key 'name' is given twice, on line {_line_of(text, 'name: example_blocks')} and line " \
+           f"{len(text.splitlines()) + 1}" in r.stderr, r.stderr
+    # a region of negative size: the field and its value
+    bad = text.replace("b: [0.022, 0.017, 0.004]", "b: [0.022, -0.017, 0.004]", 1)
+    spec.write_text(bad)
+    r = run_dexfg(["categories", "check", str(folder)])
+    assert r.returncode == 1
+    assert f"line {_line_of(bad, '- kind: box')} meshes[0].regions.top[0]" in r.stderr, r.stderr
+    assert "half sizes b > 0 (got b = [0.022, -0.017, 0.004])" in r.stderr
+    # a keypoint off the surface: its line and value
+    bad = text.replace("top_center: [0.0, 0.0, 0.03]", "top_center: [0.0, 0.0, 0.05]", 1)
+    spec.write_text(bad)
+    r = run_dexfg(["categories", "check", str(folder)])
+    assert r.returncode == 1
+    assert f"line {_line_of(bad, 'top_center: [0.0, 0.0, 0.05]')} meshes[0].keypoints.top_center" in r.stderr, r.stderr
+    assert "keypoint 'top_center' [0.0, 0.0, 0.05] is 20.0 mm off the surface" in r.stderr
+
+
+def test_shape_weights_of_another_category_or_instance_set_are_refused(tmp_path):
+    from dexfg_framework.errors import DexfgError
+    from dexfg_framework.objects.category import Category
+    from dexfg_framework.shape.model import category_shape_model
+
+    folder, spec = _blocks_copy(tmp_path)
+    mug_weights = get_registry(load_entrypoints=False).category("mug").weights_path("shape_model")
+    spec.write_text(spec.read_text() + f"weights: {{shape_model: {mug_weights}}}\n")
+    r = run_dexfg(["categories", "check", str(folder)])
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert f"{mug_weights}: a shape model trained for category 'mug', not 'example_blocks'" in r.stderr, r.stderr
+    # the right category, but trained before its instances changed (the split moved)
+    mug = get_registry(load_entrypoints=False).category("mug")
+    moved = Category(mug.spec.model_copy(update={"split": type(mug.spec.split)(test=[1, 2, 3, 4])}), mug.folder,
+                     mug.generator, mug.source)
+    with pytest.raises(DexfgError, match=r"trained on 16 instances of 'mug', but the category's training instances "
+                                         r"are 16; not in the category's: mug_001.*not in the model's: mug_016"):
+        category_shape_model(moved)
