@@ -32,6 +32,13 @@ def add_parser(sub) -> None:
     s.add_argument("--render", action="store_true", help="a PNG per object under OUT/renders/")
     s.add_argument("--out", required=True, help="dataset folder (created, or resumed)")
     add_threads(s)
+    s.add_argument("--executor", choices=["serial", "local", "ray"], default="serial",
+                   help="where objects are synthesised: this process (default), --workers local processes, or "
+                        "a Ray cluster (pip install 'dexfg-framework[ray]'); this process writes every record")
+    s.add_argument("--workers", type=int_at_least(1), default=None,
+                   help="worker processes (local) or CPUs of a Ray cluster started here (default: the cores)")
+    s.add_argument("--address", default=None,
+                   help="with --executor ray: a running cluster (auto, or HOST:PORT; default: start one here)")
     s.add_argument("--device", default="cpu",
                    help="where the optimisation runs: cpu (default), cuda or cuda:N (mapping and MuJoCo stay on the CPU)")
     s.set_defaults(func=cmd_synth)
@@ -66,6 +73,7 @@ def add_parser(sub) -> None:
 def cmd_synth(args) -> int:
     from dexfg_framework.cli.common import registry
     from dexfg_framework.synth.dataset import WriterLock, check_output_folder
+    from dexfg_framework.synth.executors import check_executor
     from dexfg_framework.synth.pipeline import config_with, instance_list, resolve_device, synthesize
 
     cfg = config_with(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
@@ -74,6 +82,7 @@ def cmd_synth(args) -> int:
     # --out first: a file, an uncreatable path, another run's dataset or a second writer is refused
     # before the registry, the hand and the category are loaded
     device = resolve_device(args.device)
+    check_executor(args.executor, args.workers, args.address)
     check_output_folder(args.out, {"category": args.category, "config_hash": cfg.hash()})
     lock = WriterLock(args.out).acquire()
     try:
@@ -100,7 +109,8 @@ def cmd_synth(args) -> int:
         bar["b"].refresh()
 
     ds = synthesize(args.hand, cat.name, args.out, idx, cfg, render=args.render, registry=reg, progress=progress,
-                    lock=lock, device=device, meshes=meshes)
+                    lock=lock, device=device, meshes=meshes, executor=args.executor, workers=args.workers,
+                    address=args.address, threads=args.threads)
     if bar["b"] is not None:
         bar["b"].close()
     s = ds.summary()

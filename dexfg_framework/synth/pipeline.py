@@ -24,6 +24,7 @@ from dexfg_framework.contact.extract import extract_contact
 from dexfg_framework.contact.posed_hand import PosedHand
 from dexfg_framework.contact.render import render_grasp_views
 from dexfg_framework.errors import DexfgError
+from dexfg_framework.synth.executors import SynthTask, check_executor, run_tasks
 from dexfg_framework.geometry.transforms import matrix_to_quaternion
 from dexfg_framework.objects.mesh import ObjectMesh
 from dexfg_framework.optim.losses import LossWeights, grasp_losses
@@ -237,6 +238,21 @@ class Synthesizer:
         return records
 
 
+#: a worker's Synthesizers, kept across its tasks: (hand, category, config hash, device) -> Synthesizer
+_SYNTHESIZERS: dict = {}
+
+
+def run_task(task: SynthTask) -> list[dict]:
+    """A task's records (in a worker, or in this process)."""
+    torch.set_num_threads(max(1, task.threads))
+    key = (task.hand, task.category, task.config.hash(), task.device)
+    if key not in _SYNTHESIZERS:
+        if len(_SYNTHESIZERS) >= 2:
+            _SYNTHESIZERS.pop(next(iter(_SYNTHESIZERS)))
+        _SYNTHESIZERS[key] = Synthesizer(task.hand, task.category, task.config, device=task.device)
+    return _SYNTHESIZERS[key].synthesize_object(task.item, render=task.render)
+
+
 def object_file(name: str) -> str:
     """Where a dataset keeps the mesh of an object given as a file (relative to the dataset folder)."""
     return f"objects/{name}.ply"
@@ -262,7 +278,9 @@ def resolve_device(device: str | torch.device) -> torch.device:
 def synthesize(hand: str, category: str, out: str | Path, instances: list | None = None,
                config: SynthConfig = SynthConfig(), render: bool = False, registry: Registry | None = None,
                progress: Callable[[int, int, str], None] | None = None, lock=None,
-               device: str | torch.device = "cpu", meshes: list[ObjectMesh] | None = None):
+               device: str | torch.device = "cpu", meshes: list[ObjectMesh] | None = None,
+               executor: str = "serial", workers: int | None = None, address: str | None = None,
+               threads: int | None = None):
     """Synthesise grasps for ``instances`` (default: every instance, or none when ``meshes`` are
     given) and ``meshes`` (objects from files, :func:`~dexfg_framework.objects.mesh.mesh_instance`:
     each copied into the dataset's ``objects/``) into the dataset ``out``.
@@ -272,8 +290,11 @@ def synthesize(hand: str, category: str, out: str | Path, instances: list | None
     :class:`~dexfg_framework.synth.dataset.WriterLock` of ``out`` the caller already holds); a folder
     this call created is removed again if setup fails. Resumes: instances already in the dataset are
     skipped. ``device``: where the optimisation runs (records agree across devices up to float
-    rounding; the mapping and MuJoCo refinement stay on the CPU). Returns the GraspDataset (its lock
-    released)."""
+    rounding; the mapping and MuJoCo refinement stay on the CPU). ``executor`` (``serial``, ``local``
+    or ``ray``), ``workers``, ``address`` and ``threads`` (torch threads per worker): where the objects
+    are synthesised (:mod:`~dexfg_framework.synth.executors`; this process writes every record).
+    Returns the GraspDataset (its lock released)."""
+    check_executor(executor, workers, address)
     check_output_folder(out, {"category": category, "config_hash": config.hash()})
     lock = lock if lock is not None and lock.held else WriterLock(out).acquire()
     try:
@@ -299,18 +320,26 @@ def synthesize(hand: str, category: str, out: str | Path, instances: list | None
         raise
     with ds:
         todo = [(i, n) for i, n in items if not all(key in ds for key in syn.record_keys(n))]
-        for k, (i, name) in enumerate(todo):
-            if progress:
-                progress(k, len(todo), name)
-            png = Path(out) / "renders" / f"{name}.png" if render else None
-            if isinstance(i, ObjectMesh):  # the copy first: a record never names a mesh that is not there
-                with atomic_path(Path(out) / object_file(name), ".ply") as tmp:
-                    i.mesh.export(tmp)
-            for record in syn.synthesize_object(i, render=png):
+        each = threads or (1 if executor != "serial" else torch.get_num_threads())
+        tasks = [SynthTask(hand, cat.name, config, str(syn.device), i, name,
+                           str(Path(out) / "renders" / f"{name}.png") if render else None, each) for i, name in todo]
+        for t in tasks:
+            if isinstance(t.item, ObjectMesh):  # the copy first: a record never names a mesh that is not there
+                with atomic_path(Path(out) / object_file(t.name), ".ply") as tmp:
+                    t.item.mesh.export(tmp)
+        if progress and tasks:
+            progress(0, len(tasks), tasks[0].name)
+
+        def here(t: SynthTask) -> list[dict]:  # serial: this process's Synthesizer, already built
+            return syn.synthesize_object(t.item, render=t.render)
+
+        for k, (t, records) in enumerate(run_tasks(here if executor == "serial" else run_task, tasks, executor,
+                                                   workers, address), 1):
+            for record in records:
                 if record["key"] not in ds:  # a run killed between an object's records: add the missing ones
                     ds.append(record)
-        if progress:
-            progress(len(todo), len(todo), "")
+            if progress:
+                progress(k, len(tasks), t.name)
     return ds
 
 
