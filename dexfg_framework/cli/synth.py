@@ -16,6 +16,8 @@ def add_parser(sub) -> None:
     s.add_argument("--category", required=True)
     s.add_argument("--instances", nargs="+", help="instance names or indices (default: all)")
     s.add_argument("--objects", type=int_at_least(1), help="the first N instances")
+    s.add_argument("--split", choices=["train", "test"], default=None,
+                   help="only the category's training (or held-out test) instances")
     add_mesh_arguments(s, many=True, what="also (or, without --instances/--objects, only) synthesise on")
     s.add_argument("--seeds", type=int_at_least(1), default=None, help="grasps optimised together per object (default 5)")
     s.add_argument("--steps", type=int_at_least(0), default=None, help="optimisation steps (default 200)")
@@ -92,7 +94,7 @@ def cmd_synth(args) -> int:
         reg.hand(args.hand)  # a clear error for an unknown hand before any work
         if args.planner:
             reg.planner(args.planner)
-        idx = instance_list(cat, args.instances, args.objects)
+        idx = instance_list(cat, args.instances, args.objects, args.split)
         meshes = meshes_of(args, cat)
     except BaseException:
         lock.abandon()

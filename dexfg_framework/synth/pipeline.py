@@ -343,15 +343,25 @@ def synthesize(hand: str, category: str, out: str | Path, instances: list | None
     return ds
 
 
-def instance_list(category: Category, instances: list[str] | None, objects: int | None) -> list[int] | None:
-    """Instances from ``--instances`` names/indices or the first ``--objects`` N."""
+def instance_list(category: Category, instances: list[str] | None, objects: int | None,
+                  split: str | None = None) -> list[int] | None:
+    """Instances from ``--instances`` names/indices or the first ``--objects`` N, of the category's
+    ``split`` (``train``: its training instances, ``test``: the held-out ones; None: all)."""
+    pool = {"train": category.train_indices, "test": category.test_indices}.get(split or "",
+                                                                             list(range(category.n_instances)))
+    if split not in (None, "train", "test"):
+        raise DexfgError(f"--split {split!r}: choose train or test")
     if instances:
-        return [category.index_of(i) for i in instances]
+        idx = [category.index_of(i) for i in instances]
+        outside = [category.instance_name(i) for i in idx if i not in pool]
+        if outside:
+            raise DexfgError(f"--instances {' '.join(outside)}: not in the {split} split of {category.name!r}")
+        return idx
     if objects is not None:
         if objects < 1:
             raise DexfgError(f"--objects {objects}: give at least 1")
-        return list(range(min(objects, category.n_instances)))
-    return None
+        return pool[:objects]
+    return None if split is None else list(pool)
 
 
 #: The paper's loss terms (its ablation table) -> the loss weights that make them up.

@@ -198,3 +198,21 @@ def test_malformed_manifests_are_clear_errors(made, tmp_path):
             r = run_dexfg(cmd)
             assert r.returncode == 2 and "manifest.json: damaged manifest" in r.stderr, (name, cmd, r.stderr)
             assert "Traceback" not in r.stderr
+
+
+def test_split_selects_the_training_or_the_held_out_instances(tmp_path):
+    from dexfg_framework.errors import DexfgError
+    from dexfg_framework.registry import get_registry
+    from dexfg_framework.synth.pipeline import instance_list
+
+    cat = get_registry(load_entrypoints=False).category("mug")
+    train = instance_list(cat, None, None, "train")
+    assert train == cat.train_indices and not set(train) & set(cat.test_indices) and len(train) == 16
+    assert instance_list(cat, None, None, "test") == cat.test_indices
+    assert instance_list(cat, None, 3, "test") == cat.test_indices[:3]
+    assert instance_list(cat, None, None) is None  # every instance
+    with pytest.raises(DexfgError, match=r"--instances mug_016: not in the train split of 'mug'"):
+        instance_list(cat, ["16"], None, "train")
+    out = tmp_path / "out"
+    r = run_dexfg(["synth", *TINY, "--split", "train", "--instances", "mug_017", "--out", str(out)])
+    assert r.returncode == 2 and "not in the train split" in r.stderr and not out.exists()
