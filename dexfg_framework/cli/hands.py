@@ -82,6 +82,7 @@ def cmd_show(args) -> int:
         "max_sdf_error_m": max((s.sdf_error for s in model.shapes), default=0.0),
         "surface_points": len(model.surface.points),
         "spec_hash": desc.spec_hash(),
+        "ignored_urdf_tags": model.ignored_urdf_tags,
     })
     if args.json:
         print(json.dumps(info, indent=2))
@@ -91,6 +92,9 @@ def cmd_show(args) -> int:
     print(f"  DoF {info['dof']}, DoA {info['doa']}, fingers {', '.join(info['fingers'])}, "
           f"{info['n_anchors']} anchors, object scale {info['object_scale']}")
     print(f"  collision shapes: {info['shapes']} (mesh SDF error <= {info['max_sdf_error_m'] * 1000:.2f} mm)")
+    if model.ignored_urdf_tags:
+        print("  URDF tags for other tools, not read: "
+              + ", ".join(f"{t} ({n})" for t, n in sorted(model.ignored_urdf_tags.items())))
     print("  actuated joints:")
     for j in info["actuated_joints"]:
         m = desc.spec.joint_map.get(j["name"])

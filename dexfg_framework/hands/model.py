@@ -24,7 +24,7 @@ from dexfg_framework.geometry import sdf as sdf_fn
 from dexfg_framework.geometry.transforms import as_transform
 from dexfg_framework.hands.description import HandDescription, load_hand_folder
 from dexfg_framework.hands.geometry import CollisionShape, build_shapes, sample_surface
-from dexfg_framework.hands.urdf import make_transform
+from dexfg_framework.hands.urdf import kinematic_xml, make_transform
 
 log = logging.getLogger(__name__)
 
@@ -60,7 +60,7 @@ class HandModel:
         #: identifies what the model computes (the hand's files, its surface sampling): key for caches
         self.cache_key = f"{description.spec_hash()[:16]}:{seed}:{surface_points}"
         urdf = description.urdf
-        self._xml = description.coupled_urdf_xml()
+        self._xml, self.ignored_urdf_tags = kinematic_xml(description.coupled_urdf_xml())
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             chain = pk.build_chain_from_urdf(self._xml)

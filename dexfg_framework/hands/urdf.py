@@ -323,3 +323,23 @@ def with_mimic_tags(xml: str, couplings: list[tuple[str, str, float, float]]) ->
             j.remove(old)
         etree.SubElement(j, "mimic", joint=leader, multiplier=repr(float(mult)), offset=repr(float(off)))
     return etree.tostring(root_el, encoding="unicode")
+
+
+#: what a kinematic reader needs of a URDF; everything else at the top level (transmission, gazebo,
+#: ros2_control, ...) is for other tools
+KINEMATIC_TAGS = ("link", "joint", "material")
+
+
+def kinematic_xml(xml: str) -> tuple[str, dict[str, int]]:
+    """``xml`` with only the links, joints and materials under ``<robot>`` (pytorch-kinematics prints
+    an "Unknown tag" line for every ``<transmission>`` child it does not model), and what was left
+    out: tag -> count."""
+    root_el = etree.fromstring(xml.encode("utf-8"))
+    dropped: dict[str, int] = {}
+    for child in list(root_el):
+        if not isinstance(child.tag, str):  # comments, processing instructions
+            continue
+        if child.tag not in KINEMATIC_TAGS:
+            dropped[child.tag] = dropped.get(child.tag, 0) + 1
+            root_el.remove(child)
+    return (etree.tostring(root_el, encoding="unicode") if dropped else xml), dropped

@@ -72,3 +72,27 @@ def test_every_builtin_category_builds_its_template_and_a_test_instance(name):
         obj = cat.instance(i)
         assert obj.mesh.is_watertight and obj.mesh.volume > 0, obj.name
         assert set(cat.spec.keypoints) <= set(obj.keypoints), obj.name
+
+
+@pytest.mark.parametrize("plugin, data", [("dexfg-example-hand", "dexfg_example_hand/description"),
+                                          ("dexfg-example-category", "dexfg_example_category/blocks")])
+def test_a_built_wheel_of_each_example_plugin_holds_every_data_file_subfolders_included(tmp_path, plugin, data):
+    """The package-data rule users copy: a mesh in a subfolder (``meshes/``) must reach the wheel
+    (``description/*`` alone leaves subfolders out; ``pip install -e`` hides that)."""
+    import shutil
+    import subprocess
+    import sys
+    import zipfile
+
+    src = tmp_path / plugin
+    shutil.copytree(ROOT / "plugins" / plugin, src, ignore=shutil.ignore_patterns("build", "*.egg-info", "__pycache__"))
+    extra = src / "src" / data / "meshes" / "deep" / "part.stl"  # a subfolder of a subfolder too
+    extra.parent.mkdir(parents=True, exist_ok=True)
+    extra.write_bytes(b"solid part\nendsolid part\n")
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation",
+                    "--disable-pip-version-check", "-w", str(tmp_path / "dist"), str(src)],
+                   check=True, capture_output=True, cwd=tmp_path)
+    (wheel,) = (tmp_path / "dist").glob("*.whl")
+    shipped = set(zipfile.ZipFile(wheel).namelist())
+    expected = {str(p.relative_to(src / "src")) for p in (src / "src" / data).rglob("*") if p.is_file()}
+    assert expected and expected <= shipped, sorted(expected - shipped)

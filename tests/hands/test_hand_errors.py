@@ -140,3 +140,28 @@ def test_a_key_given_twice_is_refused_with_both_lines(hand_copy):
     (f / "hand.yaml").write_text(text + "name: another_name\n")
     msg = _problems(f)
     assert (f"hand.yaml: key 'name' is given twice, on line {name_line} and line {len(lines) + 1}" in msg), msg
+
+
+def test_upstream_urdf_tags_for_other_tools_make_no_noise(hand_copy, capfd):
+    """ROS transmissions, Gazebo and ros2_control blocks are kept out of the kinematics reader
+    (which printed an "Unknown tag" line for each) and summarised once by `hands show`."""
+    import torch
+
+    from dexfg_framework.hands.model import HandModel
+
+    f = hand_copy()
+    extra = ('<transmission name="t" type="SimpleTransmission"><type>SimpleTransmission</type>'
+             '<joint name="index_flex"><hardwareInterface>EffortJointInterface</hardwareInterface></joint>'
+             '<actuator name="m"><hardwareInterface>EffortJointInterface</hardwareInterface></actuator></transmission>'
+             '<gazebo reference="palm"><material>Gazebo/Grey</material></gazebo>'
+             '<ros2_control name="x" type="system"><hardware><plugin>p</plugin></hardware></ros2_control></robot>')
+    urdf = f / "claw.urdf"
+    urdf.write_text(urdf.read_text().replace("</robot>", extra))
+    capfd.readouterr()
+    plain = HandModel.from_folder(EXAMPLE_HAND)
+    m = HandModel.from_folder(f)
+    T = m.forward_kinematics(torch.zeros(1, m.doa))
+    out = capfd.readouterr()
+    assert "Unknown" not in out.err + out.out, out.err
+    assert m.ignored_urdf_tags == {"transmission": 1, "gazebo": 1, "ros2_control": 1}
+    assert torch.allclose(T, plain.forward_kinematics(torch.zeros(1, plain.doa)))
