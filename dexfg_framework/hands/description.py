@@ -14,7 +14,7 @@ from pathlib import Path
 
 from dexfg_framework import canonical
 from dexfg_framework.errors import SpecError
-from dexfg_framework.hands.urdf import UrdfModel, parse_urdf, resolve_description, with_mimic_tags
+from dexfg_framework.hands.urdf import UrdfModel, parse_urdf, reduce_urdf, resolve_description, with_mimic_tags
 from dexfg_framework.specs.hand import AnchorFile, HandSpec
 from dexfg_framework.specs.load import load_spec, read_yaml, yaml_line
 
@@ -113,6 +113,11 @@ def check_hand_folder(folder: Path | str, source: str = "") -> tuple[HandDescrip
         return None, problems
     desc_path = folder / spec.urdf
     xml = attempt(resolve_description, desc_path, spec.xacro_args)
+    if xml is not None and (spec.root is not None or spec.locked_joints):
+        _, text = read_yaml(hand_path)
+        where = {"root": _at(hand_path, text, ("root",)),
+                 **{f"locked:{j}": _at(hand_path, text, ("locked_joints", j)) for j in spec.locked_joints}}
+        xml = attempt(reduce_urdf, xml, spec.root, dict(spec.locked_joints), where)
     urdf = attempt(parse_urdf, xml, desc_path, desc_path.parent) if xml is not None else None
     if urdf is None or anchors is None:
         return None, problems
@@ -158,7 +163,9 @@ def _cross_check(spec: HandSpec, anchors: AnchorFile, urdf: UrdfModel, hand_path
             if j.type != "fixed":
                 problems.append(f"{_at(hand_path, hand_text, ('palm_frame', 'link'))} palm_frame.link: "
                                 f"{spec.palm_frame.link!r} moves with joint {j.name!r}; the palm frame must be "
-                                f"on the root link {urdf.root!r} or fixed to it")
+                                f"on the root link {urdf.root!r} or fixed to it (an arm or wrist in front of the "
+                                f"hand: `root: {spec.palm_frame.link}` leaves it out, `locked_joints: "
+                                f"{{{j.name}: 0.0}}` holds a joint)")
                 break
             link = j.parent
     for finger, kp in spec.keypoints.items():

@@ -7,6 +7,7 @@ the tests as a cross-check.
 """
 from __future__ import annotations
 
+import difflib
 import math
 import re
 from dataclasses import dataclass, field
@@ -14,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 from lxml import etree
+from scipy.spatial.transform import Rotation
 
 from dexfg_framework.errors import SpecError
 
@@ -343,3 +345,84 @@ def kinematic_xml(xml: str) -> tuple[str, dict[str, int]]:
             dropped[child.tag] = dropped.get(child.tag, 0) + 1
             root_el.remove(child)
     return (etree.tostring(root_el, encoding="unicode") if dropped else xml), dropped
+
+
+def _vec(text: str | None, default: tuple[float, ...]) -> tuple[float, ...]:
+    return tuple(float(v) for v in text.split()) if text else default
+
+
+def reduce_urdf(xml: str, root: str | None, locked: dict[str, float], where: dict[str, str]) -> str:
+    """The hand's part of a URDF: the links from ``root`` down (an arm, a wrist or a world link
+    above it left out with their joints), each joint of ``locked`` made fixed at its value (its
+    motion folded into its origin). ``where``: ``"root"`` / ``"locked:<joint>"`` -> the place to
+    name in a message (hand.yaml and line). Returns ``xml`` itself when there is nothing to do."""
+    if root is None and not locked:
+        return xml
+    doc = etree.fromstring(xml.encode("utf-8"))
+    links = {el.get("name"): el for el in doc.findall("link")}
+    joints = {el.get("name"): el for el in doc.findall("joint")}
+    child_of: dict[str, list[str]] = {}
+    for j in joints.values():
+        if j.find("parent") is not None and j.find("child") is not None:
+            child_of.setdefault(j.find("parent").get("link"), []).append(j.find("child").get("link"))
+    if root is not None:
+        if root not in links:
+            close = difflib.get_close_matches(root, list(links), n=1)
+            raise SpecError(f"{where['root']} root: link {root!r} is not in the URDF"
+                            + (f"; did you mean {close[0]!r}?" if close else ""))
+        keep, stack = {root}, [root]
+        while stack:
+            for c in child_of.get(stack.pop(), []):
+                keep.add(c)
+                stack.append(c)
+        for name, el in links.items():
+            if name not in keep:
+                doc.remove(el)
+        for name, el in list(joints.items()):
+            if el.find("child") is None or el.find("child").get("link") not in keep or \
+                    el.find("parent") is None or el.find("parent").get("link") not in keep:
+                doc.remove(el)
+                del joints[name]
+    for name, value in locked.items():
+        _lock_joint(joints, name, value, where[f"locked:{name}"])
+    return etree.tostring(doc, encoding="unicode")
+
+
+def _lock_joint(joints: dict, name: str, value: float, where: str) -> None:
+    """Make joint ``name`` fixed at ``value`` (radians, metres for a prismatic joint)."""
+    el = joints.get(name)
+    movable = ("revolute", "continuous", "prismatic")
+    if el is None:
+        have = [n for n, j in joints.items() if j.get("type") in movable]
+        close = difflib.get_close_matches(name, have, n=1)
+        raise SpecError(f"{where} locked_joints.{name}: no joint {name!r} in the hand's part of the URDF"
+                        + (f"; did you mean {close[0]!r}?" if close else f" (its joints: {', '.join(have[:8])})"))
+    if el.get("type") not in movable:
+        raise SpecError(f"{where} locked_joints.{name}: a {el.get('type')} joint; only a movable one can be locked")
+    followers = [n for n, j in joints.items() if j.find("mimic") is not None and j.find("mimic").get("joint") == name]
+    if followers:
+        raise SpecError(f"{where} locked_joints.{name}: joint {followers[0]!r} mimics it; lock it too")
+    lim = el.find("limit")
+    if el.get("type") != "continuous" and lim is not None:
+        lo, hi = float(lim.get("lower", "0")), float(lim.get("upper", "0"))
+        if not lo - 1e-9 <= value <= hi + 1e-9:
+            raise SpecError(f"{where} locked_joints.{name}: {value} is outside the joint's limits [{lo}, {hi}]")
+    origin = el.find("origin")
+    T = make_transform(_vec(origin.get("xyz") if origin is not None else None, (0.0, 0.0, 0.0)),
+                       _vec(origin.get("rpy") if origin is not None else None, (0.0, 0.0, 0.0)))
+    axis_el = el.find("axis")
+    axis = np.asarray(_vec(axis_el.get("xyz") if axis_el is not None else None, (1.0, 0.0, 0.0)))
+    axis = axis / np.linalg.norm(axis)
+    M = np.eye(4)
+    if el.get("type") == "prismatic":
+        M[:3, 3] = axis * value
+    else:
+        M[:3, :3] = Rotation.from_rotvec(axis * value).as_matrix()
+    T = T @ M
+    for tag in ("origin", "axis", "limit", "mimic", "dynamics", "safety_controller", "calibration"):
+        for old in el.findall(tag):
+            el.remove(old)
+    rpy = Rotation.from_matrix(T[:3, :3]).as_euler("xyz")  # URDF rpy: R = Rz(y) Ry(p) Rx(r)
+    etree.SubElement(el, "origin", xyz=" ".join(repr(float(v)) for v in T[:3, 3]),
+                     rpy=" ".join(repr(float(v)) for v in rpy))
+    el.set("type", "fixed")

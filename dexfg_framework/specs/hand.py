@@ -149,6 +149,10 @@ class HandSpec(StrictModel):
     side: Literal["right", "left"] = "right"
     urdf: str = Field(description="description file relative to the folder: .urdf or .xacro")
     xacro_args: dict[str, str] = {}
+    root: str | None = Field(None, description="the hand's first link: links above it (an arm, a wrist, a world "
+                                               "link) and their joints are left out everywhere")
+    locked_joints: dict[str, float] = Field({}, description="joints held at a value (radians; metres if "
+                                                          "prismatic): fixed, not in DoF/DoA, records or scenes")
     palm_frame: FrameSpec
     segments: dict[str, Segment] = Field(min_length=1, description="link name -> canonical segment")
     anchors: str = "anchors.yaml"
