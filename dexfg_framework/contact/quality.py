@@ -28,6 +28,11 @@ class QualitySettings:
     contact_distance: float = 0.002  # m: object samples this close to the hand are contacts
     cluster: float = 0.01  # m: contacts merged on this grid
     points: int = 8192  # object surface samples
+    # DexGraspNet's Q1 as the DexGraspNet-family evaluation configs set it: one contact per hand link
+    # (its nearest object sample) within q1_contact, friction 1, 8 edges, torque weight 10 per metre
+    q1_mu: float = 1.0
+    q1_lambda_torque: float = 10.0
+    q1_contact: float = 0.005
 
 
 def _np(x) -> np.ndarray:
@@ -151,9 +156,21 @@ def grasp_epsilon(object_points, object_normals, hand_distance, centre, contact_
         raise DexfgError(f"grasp_epsilon: cluster must be > 0, got {cluster}")
     if torque_length is None and len(p):
         torque_length = 0.5 * float(np.linalg.norm(p.max(0) - p.min(0)))
+    cp, cn = contact_clusters(p, n, d, contact_distance, cluster)
+    if len(cp) == 0:
+        return 0.0, 0
+    w = contact_wrenches(cp, -cn, centre, mu=mu, n_edges=n_edges, torque_length=torque_length)
+    return epsilon_quality(w), len(cp)
+
+
+def contact_clusters(p: np.ndarray, n: np.ndarray, d: np.ndarray, contact_distance: float,
+                     cluster: float) -> tuple[np.ndarray, np.ndarray]:
+    """(C, 3) contact positions and (C, 3) outward unit normals: the samples with ``d <=
+    contact_distance`` merged on a grid of edge ``cluster`` (mean position, re-normalised mean normal;
+    a cell whose normals cancel is dropped)."""
     touch = d <= contact_distance
     if not touch.any():
-        return 0.0, 0
+        return np.zeros((0, 3)), np.zeros((0, 3))
     pt, nt = p[touch], n[touch]
     _, inv = np.unique(np.floor(pt / cluster).astype(np.int64), axis=0, return_inverse=True)
     inv = inv.reshape(-1)
@@ -165,11 +182,97 @@ def grasp_epsilon(object_points, object_normals, hand_distance, centre, contact_
     cp /= count
     length = np.linalg.norm(cn, axis=1)
     keep = length > 1e-9  # opposite normals in one cell cancel: no usable direction
-    cp, cn = cp[keep], cn[keep] / length[keep, None]
-    if len(cp) == 0:
-        return 0.0, 0
-    w = contact_wrenches(cp, -cn, centre, mu=mu, n_edges=n_edges, torque_length=torque_length)
-    return epsilon_quality(w), len(cp)
+    return cp[keep], cn[keep] / length[keep, None]
+
+
+# ---------------------------------------------------------------------------------- published variants
+def unit_normal_force_wrenches(points, inward_normals, centre, mu: float, n_edges: int,
+                               torque_scale: float) -> np.ndarray:
+    """(K, E, 6) cone-edge wrenches with a unit *normal* force component, as GraspIt! and
+    DexGraspNet build them: ``f = n + mu (cos a t1 + sin a t2)`` (not normalised; |f| = sqrt(1 + mu^2)),
+    torque ``torque_scale * (p - centre) x f``."""
+    p = _np(points).reshape(-1, 3)
+    n = _np(inward_normals).reshape(-1, 3)
+    if len(p) == 0:
+        return np.zeros((0, n_edges, 6))
+    n = n / np.linalg.norm(n, axis=1, keepdims=True)
+    t1, t2 = _tangents(n)
+    a = 2 * np.pi * np.arange(n_edges) / n_edges
+    f = n[:, None] + mu * (np.cos(a)[None, :, None] * t1[:, None] + np.sin(a)[None, :, None] * t2[:, None])
+    tau = torque_scale * np.cross((p - _np(centre).reshape(3))[:, None], f)
+    return np.concatenate([f, tau], -1)
+
+
+def epsilon_l1(wrenches: np.ndarray) -> float:
+    """GraspIt!'s L1 Ferrari-Canny quality of (K, E, 6) contact wrenches (the contacts' normal
+    forces summing to at most 1): the in-radius of the hull of every edge wrench."""
+    return epsilon_quality(wrenches.reshape(-1, wrenches.shape[-1])) if len(wrenches) else 0.0
+
+
+def epsilon_linf(wrenches: np.ndarray, directions: int = 2000, refine: int = 8, seed: int = 0) -> float:
+    """GraspIt!'s L-infinity Ferrari-Canny quality of (K, E, 6) contact wrenches (each contact's
+    normal force at most 1): the in-radius of the Minkowski sum of the contacts' sets
+    conv({0} U edges), i.e. ``min over unit u of sum_k max(0, max_e u . w_ke)``. The minimum is
+    searched (random directions and the L1 hull's facet normals, the best ``refine`` polished by
+    SLSQP), so the value is an upper bound, tight to ~1e-4 on the tests' cases; 0 when the L1
+    quality is 0 (the origin is inside one set iff inside the other)."""
+    if len(wrenches) == 0 or epsilon_l1(wrenches) == 0.0:
+        return 0.0
+    from scipy.optimize import minimize  # lazy: only this variant needs it
+
+    K, E, d = wrenches.shape
+    W = wrenches.reshape(-1, d)
+
+    def h(u: np.ndarray) -> float:
+        return float(np.maximum((wrenches @ u).max(1), 0.0).sum())
+
+    rng = np.random.default_rng(seed)
+    cands = rng.normal(size=(directions, d))
+    try:
+        cands = np.concatenate([cands, ConvexHull(np.unique(W, axis=0)).equations[:, :d]])
+    except QhullError:
+        pass
+    cands /= np.linalg.norm(cands, axis=1, keepdims=True)
+    scores = np.maximum(np.einsum("ked,nd->nke", wrenches, cands).max(2), 0.0).sum(1)
+    best = float(scores.min())
+    owner = np.repeat(np.arange(K), E)
+    # epigraph: minimise sum t_k with t_k >= u . w_ke, t_k >= 0, |u| = 1
+    A = np.zeros((K * E, d + K))
+    A[:, :d] = -W
+    A[np.arange(K * E), d + owner] = 1.0
+    cons = [{"type": "eq", "fun": lambda x: x[:d] @ x[:d] - 1.0, "jac": lambda x: np.r_[2 * x[:d], np.zeros(K)]},
+            {"type": "ineq", "fun": lambda x: A @ x, "jac": lambda x: A}]
+    bounds = [(None, None)] * d + [(0.0, None)] * K
+    for i in np.argsort(scores)[:refine]:
+        u = cands[i]
+        x0 = np.r_[u, np.maximum((wrenches @ u).max(1), 0.0)]
+        r = minimize(lambda x: x[d:].sum(), x0, jac=lambda x: np.r_[np.zeros(d), np.ones(K)], bounds=bounds,
+                     constraints=cons, method="SLSQP", options={"ftol": 1e-12, "maxiter": 300})
+        u = r.x[:d] / max(np.linalg.norm(r.x[:d]), 1e-12)
+        best = min(best, h(u))
+    return max(best, 0.0)
+
+
+def q1_dexgraspnet(points, inward_normals, origin, mu: float = 1.0, n_edges: int = 8,
+                   lambda_torque: float = 10.0) -> float:
+    """DexGraspNet's Q1 (its ``cal_q1``): unit-normal-force cone edges, torque
+    ``lambda_torque * (p - origin) x f`` (no division by a length), the zero wrench added to the
+    hull, Q1 = min(1, the smallest distance from the origin to a facet plane); 0 when the hull is
+    flat."""
+    w = unit_normal_force_wrenches(points, inward_normals, origin, mu, n_edges, lambda_torque).reshape(-1, 6)
+    if len(w) == 0:
+        return 0.0
+    w = np.concatenate([w, np.zeros((1, 6))])
+    try:
+        hull = ConvexHull(w)
+    except QhullError:
+        return 0.0
+    return float(min(1.0, np.abs(hull.equations[:, -1]).min()))
+
+
+def max_radius(vertices, centre) -> float:
+    """GraspIt!'s torque length: the object's largest distance from its centre of mass, metres."""
+    return float(np.linalg.norm(_np(vertices) - _np(centre).reshape(3), axis=1).max())
 
 
 @torch.no_grad()
@@ -178,7 +281,19 @@ def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: O
     """eps-quality of grasp (1, Ja) ``q`` at (1, 4, 4) ``wrist`` on ``obj`` and its number of contacts."""
     P, N = obj.sample_surface(settings.points, seed=7)
     T = model.forward_kinematics(q.double(), wrist.double())
-    d = model.signed_distance(T, torch.as_tensor(P, dtype=torch.float64, device=T.device)[None])[0].cpu().numpy()
-    eps, n = grasp_epsilon(P, N, d, np.asarray(obj.mesh.center_mass), settings.contact_distance, settings.cluster,
-                           settings.mu, settings.cone_edges)
-    return {"eps_quality": float(eps), "eps_contacts": int(n)}
+    per_link = model.signed_distance(T, torch.as_tensor(P, dtype=torch.float64, device=T.device)[None],
+                                     per_link=True)[0].cpu().numpy()  # (N, L)
+    d = per_link.min(1)
+    com = np.asarray(obj.mesh.center_mass)
+    eps, n = grasp_epsilon(P, N, d, com, settings.contact_distance, settings.cluster, settings.mu,
+                           settings.cone_edges)
+    out = {"eps_quality": float(eps), "eps_contacts": int(n)}
+    cp, cn = contact_clusters(P, N, d, settings.contact_distance, settings.cluster)
+    w = unit_normal_force_wrenches(cp, -cn, com, settings.mu, settings.cone_edges,
+                                   1.0 / max_radius(obj.mesh.vertices, com))
+    out["eps_graspit_l1"], out["eps_graspit_linf"] = epsilon_l1(w), epsilon_linf(w)
+    nearest = per_link.argmin(0)  # (L,) each link's nearest object sample
+    touch = per_link[nearest, np.arange(per_link.shape[1])] < settings.q1_contact
+    out["q1_dexgraspnet"] = q1_dexgraspnet(P[nearest[touch]], -N[nearest[touch]], com, settings.q1_mu,
+                                           settings.cone_edges, settings.q1_lambda_torque)
+    return out

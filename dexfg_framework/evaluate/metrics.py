@@ -45,6 +45,9 @@ class EvalConfig:
     eps_contact_distance: float = quality.QualitySettings.contact_distance  # m: samples this close are contacts
     eps_cluster: float = quality.QualitySettings.cluster  # m: contacts merged on this grid
     eps_points: int = quality.QualitySettings.points  # object surface samples for eps-quality
+    q1_mu: float = quality.QualitySettings.q1_mu  # DexGraspNet's Q1 (quality.q1_dexgraspnet)
+    q1_lambda_torque: float = quality.QualitySettings.q1_lambda_torque
+    q1_contact: float = quality.QualitySettings.q1_contact
     contact_distance: float = 0.005  # m: functionality contact (the demonstration's, ContactParams)
     voxel: float = 0.0025  # m: the paper's 0.25 cm voxels
     simulate: bool = True
@@ -57,7 +60,7 @@ class EvalConfig:
 
     def quality_settings(self) -> quality.QualitySettings:
         return quality.QualitySettings(self.mu, self.cone_edges, self.eps_contact_distance, self.eps_cluster,
-                                       self.eps_points)
+                                       self.eps_points, self.q1_mu, self.q1_lambda_torque, self.q1_contact)
 
 
 def hand_rotation_distance(q1, q2) -> float:

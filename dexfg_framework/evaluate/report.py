@@ -24,7 +24,8 @@ from dexfg_framework.synth.pipeline import LOSS_GROUPS
 
 EVAL_FILE = "evaluation.jsonl"
 #: JSON fields of the summary and the metrics they average.
-SUMMARY_METRICS = ["success_rate", "eps_quality", "object_displacement", "hand_rotation_distance",
+SUMMARY_METRICS = ["success_rate", "eps_quality", "eps_graspit_l1", "eps_graspit_linf", "q1_dexgraspnet",
+                   "object_displacement", "hand_rotation_distance",
                    "penetration_depth_cm", "penetration_volume_cm3", "self_penetration_depth_cm",
                    "self_penetration_volume_cm3", "precision", "recall"]
 _FIELD = {"success_rate": "success", "object_displacement": "object_displacement_cm"}
@@ -175,11 +176,14 @@ def markdown_tables(summary: dict) -> str:
         lines.append(f"| {m} | {_fmt(e['seconds_per_grasp'], 2)} | " + " | ".join(row)
                      + f" | {_fmt(e['success_rate'], 3)} |")
     lines += ["", "### Quality, functionality and penetration (the paper's Table VI)", "",
-              "| method | grasps | eps-quality | HRD (rad) | precision | recall | pen. depth (cm) | pen. volume (cm³) "
+              "| method | grasps | eps-quality | eps L1 (GraspIt!) | eps L-inf (GraspIt!) | Q1 (DexGraspNet) "
+              "| HRD (rad) | precision | recall | pen. depth (cm) | pen. volume (cm³) "
               "| self-pen. depth (cm) | self-pen. volume (cm³) | OD median (cm) |",
-              "|---|---|---|---|---|---|---|---|---|---|---|"]
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for m, e in methods.items():
-        lines.append(f"| {m} | {e['n_grasps']} | {_fmt(e['eps_quality'])} | {_fmt(e['hand_rotation_distance'], 2)} | "
+        lines.append(f"| {m} | {e['n_grasps']} | {_fmt(e['eps_quality'])} | {_fmt(e.get('eps_graspit_l1'))} | "
+                     f"{_fmt(e.get('eps_graspit_linf'))} | {_fmt(e.get('q1_dexgraspnet'))} | "
+                     f"{_fmt(e['hand_rotation_distance'], 2)} | "
                      f"{_fmt(e['precision'])} | {_fmt(e['recall'])} | {_fmt(e['penetration_depth_cm'], 2)} | "
                      f"{_fmt(e['penetration_volume_cm3'], 2)} | {_fmt(e['self_penetration_depth_cm'], 2)} | "
                      f"{_fmt(e['self_penetration_volume_cm3'], 2)} | {_fmt(e['object_displacement_median'], 2)} |")

@@ -397,7 +397,12 @@ def import_dataset(src: str | Path, fmt: str, hand: str, category: str, out: str
     manifest = {"framework_version": __version__, "hand": model.name, "hand_spec_hash": model.description.spec_hash(),
                 "category": cat.name, "config_hash": config_hash, "config": config, "seed": 0,
                 "instances": sorted(set(names)), "demo": demos[0].name if demos else "", "imported_from": config}
-    ds = GraspDataset.create_or_resume(out, manifest, config, lock=WriterLock(out).acquire())
+    lock = WriterLock(out).acquire()
+    try:
+        ds = GraspDataset.create_or_resume(out, manifest, config, lock=lock)
+    except BaseException:
+        lock.abandon()  # a folder this call created goes again
+        raise
     with ds:
         counts: dict[str, int] = {}
         for rg, name in zip(reads, names):

@@ -159,3 +159,59 @@ def test_self_penetration_of_the_shadow_hand():
     # so the flexed-finger pose's volume is the thumb-index overlap alone
     flexed = self_penetration(model, model.actuated_from_dict(dict(FFJ3=1.4, FFJ2=1.0), torch.float64), W)
     assert flexed == {"depth_cm": 0.0, "volume_cm3": 0.0}
+
+
+# ---------------------------------------------------------------- published eps variants
+
+def test_graspit_l1_and_linf_of_frictionless_face_contacts_by_hand():
+    """Unit normal forces on the six faces of a cube (forces only): L1's set is the octahedron
+    conv(+-e_i), in-radius 1/sqrt(3); L-infinity's the Minkowski sum of the segments [0, +-e_i],
+    the cube [-1, 1]^3, in-radius 1; two contacts per face double the cube, not the octahedron."""
+    from dexfg_framework.contact.quality import epsilon_l1, epsilon_linf, unit_normal_force_wrenches
+
+    w = unit_normal_force_wrenches(FACES, _inward(FACES), np.zeros(3), mu=0.0, n_edges=1, torque_scale=1.0)[..., :3]
+    assert epsilon_l1(w) == pytest.approx(1 / np.sqrt(3), abs=1e-9)
+    assert epsilon_linf(w) == pytest.approx(1.0, abs=1e-6)
+    w2 = unit_normal_force_wrenches(TWO_PER_FACE, _inward(TWO_PER_FACE), np.zeros(3), 0.0, 1, 1.0)[..., :3]
+    assert epsilon_l1(w2) == pytest.approx(1 / np.sqrt(3), abs=1e-9)
+    assert epsilon_linf(w2) == pytest.approx(2.0, abs=1e-6)
+    assert epsilon_linf(w[:3]) == 0.0  # three faces: no closure
+
+
+def test_graspit_linf_matches_the_explicit_minkowski_sum_with_friction():
+    """Forces only, mu = 0.4, 3 edges per cone: the Minkowski sum of the six sets conv({0} U edges)
+    built point by point (4^6 sums) and its hull's in-radius, against the support-function search."""
+    import itertools
+
+    from scipy.spatial import ConvexHull
+
+    from dexfg_framework.contact.quality import epsilon_linf, unit_normal_force_wrenches
+
+    w = unit_normal_force_wrenches(FACES, _inward(FACES), np.zeros(3), mu=0.4, n_edges=3, torque_scale=1.0)[..., :3]
+    sets = [np.concatenate([np.zeros((1, 3)), wk]) for wk in w]
+    sums = np.array([np.sum(c, axis=0) for c in itertools.product(*sets)])
+    explicit = float(-ConvexHull(sums).equations[:, -1].max())
+    assert epsilon_linf(w) == pytest.approx(explicit, abs=1e-4)
+
+
+def test_unit_normal_force_edges_and_graspit_torque_length():
+    from dexfg_framework.contact.quality import max_radius, unit_normal_force_wrenches
+
+    w = unit_normal_force_wrenches(FACES, _inward(FACES), np.zeros(3), mu=0.5, n_edges=8, torque_scale=1 / H)
+    f = w[..., :3]
+    np.testing.assert_allclose((f * _inward(FACES)[:, None]).sum(-1), 1.0, atol=1e-12)  # unit normal component
+    np.testing.assert_allclose(np.linalg.norm(f, axis=-1), np.sqrt(1 + 0.25), atol=1e-12)
+    np.testing.assert_allclose(w[0, :, 3:], np.cross(FACES[0], f[0]) / H, atol=1e-12)
+    corners = np.array([[x, y, z] for x in (-H, H) for y in (-H, H) for z in (-H, H)])
+    assert max_radius(corners, np.zeros(3)) == pytest.approx(H * np.sqrt(3))
+
+
+def test_dexgraspnet_q1_is_the_capped_in_radius_with_the_zero_wrench():
+    from dexfg_framework.contact.quality import q1_dexgraspnet, unit_normal_force_wrenches
+
+    q1 = q1_dexgraspnet(TWO_PER_FACE, _inward(TWO_PER_FACE), np.zeros(3), mu=0.5, n_edges=8, lambda_torque=10.0)
+    w = unit_normal_force_wrenches(TWO_PER_FACE, _inward(TWO_PER_FACE), np.zeros(3), 0.5, 8, 10.0).reshape(-1, 6)
+    assert 0 < q1 == pytest.approx(min(1.0, epsilon_quality(w)), abs=1e-9)  # 0 inside adds nothing
+    assert q1_dexgraspnet(FACES[:2], _inward(FACES[:2]), np.zeros(3)) == 0.0  # no closure: 0 on the hull
+    # torque weight 10 (metres, unscaled): a 2 cm cube's torques are small, so more weight, larger Q1
+    assert q1_dexgraspnet(TWO_PER_FACE, _inward(TWO_PER_FACE), np.zeros(3), 0.5, 8, 100.0) > q1
