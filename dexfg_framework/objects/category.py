@@ -99,6 +99,18 @@ class Category:
     def template(self) -> ObjectMesh:
         return self.instance(0)
 
+    def mesh_source(self, i: int) -> tuple[Path, MeshInstanceSpec, int]:
+        """Where mesh instance ``i`` is given: the folder whose category.yaml lists it (the
+        category's own, or an ``extends:`` package's), its spec and its index in that file's
+        ``meshes``. A generated instance has none (ValueError)."""
+        n_gen = self.spec.generator.count if self.spec.generator else 0
+        if i < n_gen:
+            raise ValueError(f"instance {i} of {self.name!r} is generated, not a mesh instance")
+        if i < n_gen + len(self.spec.meshes):
+            return self.folder, self.spec.meshes[i - n_gen], i - n_gen
+        folder, m, _ = self.added[i - n_gen - len(self.spec.meshes)]
+        return folder, m, [a[1] for a in self.added if a[0] == folder].index(m)
+
     def _build(self, i: int) -> ObjectMesh:
         g = self.spec.generator
         n_gen = g.count if g else 0
@@ -107,11 +119,7 @@ class Category:
             return ObjectMesh(self.instance_name(i), obj.mesh, self.name, i,
                               {k: np.asarray(v, dtype=float) for k, v in obj.keypoints.items()},
                               obj.regions, obj.params)
-        if i < n_gen + len(self.spec.meshes):
-            folder, m, k = self.folder, self.spec.meshes[i - n_gen], i - n_gen
-        else:
-            folder, m, _ = self.added[i - n_gen - len(self.spec.meshes)]
-            k = [a[1] for a in self.added if a[0] == folder].index(m)
+        folder, m, k = self.mesh_source(i)
         where = f"{folder / CATEGORY_FILE} meshes[{k}].file"
         mesh, warnings = load_mesh_file(folder / m.file, m.scale, where)
         regions = {name: Region(name, tuple(Volume(v.kind, tuple(v.a), tuple(v.b), v.radius,

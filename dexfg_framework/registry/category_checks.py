@@ -8,10 +8,11 @@ import numpy as np
 
 from dexfg_framework.contact.demo import load_demo
 from dexfg_framework.errors import DexfgError
-from dexfg_framework.objects.category import CategoryExtension, check_category_folder, extended
+from dexfg_framework.objects.category import CATEGORY_FILE, CategoryExtension, check_category_folder, extended
 from dexfg_framework.registry.manager import Registry
 from dexfg_framework.shape.train import train_config_for
 from dexfg_framework.shape.model import category_shape_model
+from dexfg_framework.specs.category import volume_size_problem
 from dexfg_framework.specs.load import dotted, read_yaml, yaml_line
 
 #: Keypoints must lie this close to the surface, metres.
@@ -86,14 +87,10 @@ def _mesh_field(cat, i: int, loc: tuple) -> str:
     """``<category.yaml>: line N meshes[k].<loc>`` for instance ``i`` when it is a mesh instance
     given in a category.yaml (the category's own or an ``extends:`` package's); "" for a
     generated one."""
-    n_gen = cat.spec.generator.count if cat.spec.generator else 0
-    if i < n_gen:
+    if i < (cat.spec.generator.count if cat.spec.generator else 0):
         return ""
-    if i < n_gen + len(cat.spec.meshes):
-        path, k = cat.folder / "category.yaml", i - n_gen
-    else:
-        folder, m, _ = cat.added[i - n_gen - len(cat.spec.meshes)]
-        path, k = folder / "category.yaml", [a[1] for a in cat.added if a[0] == folder].index(m)
+    folder, _, k = cat.mesh_source(i)
+    path = folder / CATEGORY_FILE
     full = ("meshes", k, *loc)
     line = yaml_line(read_yaml(path)[1], full)
     return f"{path}: {f'line {line} ' if line else ''}{dotted(full)}"
@@ -104,9 +101,8 @@ def _region_problems(cat, i: int, obj, folder) -> list[str]:
     out = []
     for name, region in obj.regions.items():
         for j, v in enumerate(region.volumes):
-            size = min(v.b) if v.kind == "box" else v.radius
-            if not size > 0:
-                what = f"half sizes {list(v.b)}" if v.kind == "box" else f"radius {v.radius}"
+            problem = volume_size_problem(v.kind, v.b, v.radius)
+            if problem:
                 out.append(f"{_mesh_field(cat, i, ('regions', name, j)) or folder}: instance {obj.name}: region "
-                           f"{name!r} volume {j} ({v.kind}) has {what}: sizes must be > 0")
+                           f"{name!r} volume {j}: {problem}")
     return out

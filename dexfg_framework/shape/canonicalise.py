@@ -240,24 +240,26 @@ def canonicalise(mesh: trimesh.Trimesh, model: ShapeModel, template: trimesh.Tri
     category instances' smallest and largest diagonal, metres)."""
     start_time = time.perf_counter()
     lo, hi = size_range
-    unit, u, in_range = file_unit(float(np.linalg.norm(mesh.extents)),
-                                  (lo / cfg.range_widening, hi * cfg.range_widening))
-    k_shape = shape_scale(float(np.linalg.norm(mesh.extents)) * u, size_range)
+    diagonal = float(np.linalg.norm(mesh.extents))
+    unit, u, in_range = file_unit(diagonal, (lo / cfg.range_widening, hi * cfg.range_widening))
+    k_shape = shape_scale(diagonal * u, size_range)
     # metres (times the shape scale) from here on; the unit goes back into the placement, k_shape comes out
     mesh = mesh.copy().apply_scale(u * k_shape)
     n_starts, chosen = _best_starts(mesh, template, cfg)
     y, sdf = _sdf_samples_of(mesh, cfg)
     norm = model.scale
-    y_n = torch.as_tensor(y / norm, dtype=model.codes.dtype, device=model.codes.device)
-    sdf_n = torch.as_tensor(sdf / norm, dtype=model.codes.dtype, device=model.codes.device)
+
+    def normed(a: np.ndarray) -> torch.Tensor:  # metres -> the model's normalised units, its dtype and device
+        return torch.as_tensor(a / norm, dtype=model.codes.dtype, device=model.codes.device)
+
+    y_n, sdf_n = normed(y), normed(sdf)
     delta = model.cfg.clamp
     codes = model.codes.detach()
     code_mean, code_std = codes.mean(0), codes.std(0).clamp_min(1e-4)
     gen = torch.Generator().manual_seed(cfg.seed)
     outside = k_shape != 1.0
     if outside:
-        box_n, box_sdf_n = (torch.as_tensor(a / norm, dtype=model.codes.dtype, device=model.codes.device)
-                            for a in _box_samples_of(mesh, cfg))
+        box_n, box_sdf_n = (normed(a) for a in _box_samples_of(mesh, cfg))
 
     def objective(shape: _PlacedShape):
         idx = torch.randint(0, len(y_n), (min(cfg.batch, len(y_n)),), generator=gen)

@@ -184,14 +184,20 @@ class ShapeModel(nn.Module):
         return model.to(device)
 
 
-def own_training_instances(category) -> list[str]:
-    """The names a category's shape model is trained on, in code order: its own training instances
-    (not those an ``extends:`` package adds), the template (instance 0) first."""
+def training_indices(category) -> list[int]:
+    """The instances a category's shape model is trained on, in code order: its own training
+    instances (not those an ``extends:`` package adds: they reuse the model), the template
+    (instance 0, code row 0) first."""
     own = category.n_instances - len(category.added)
     idx = [i for i in category.train_indices if i < own]
     if 0 in idx:
         idx = [0] + [i for i in idx if i != 0]
-    return [category.instance_name(i) for i in idx]
+    return idx
+
+
+def own_training_instances(category) -> list[str]:
+    """The names of :func:`training_indices`."""
+    return [category.instance_name(i) for i in training_indices(category)]
 
 
 def category_shape_model(category, device="cpu") -> ShapeModel:

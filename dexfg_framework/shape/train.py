@@ -44,7 +44,7 @@ import torch
 
 from dexfg_framework.atomic import atomic_path
 from dexfg_framework.errors import DexfgError
-from dexfg_framework.shape.model import ShapeModel, ShapeModelConfig
+from dexfg_framework.shape.model import ShapeModel, ShapeModelConfig, training_indices
 from dexfg_framework.shape.register import RegistrationConfig, registration_to
 from dexfg_framework.shape.samples import SampleConfig, category_scale, sdf_samples
 
@@ -229,10 +229,7 @@ def instance_prior(obj: ObjectMesh, x_n: np.ndarray, scale: float, warp_prior: s
 
 def training_data(category: Category, cfg: TrainConfig) -> tuple[list, float, np.ndarray, np.ndarray]:
     """The training instances (template first), the category scale and (I, N, 3), (I, N) samples."""
-    idx = category.train_indices
-    if 0 in idx:  # the template instance takes code row 0
-        idx = [0] + [i for i in idx if i != 0]
-    objs = [category.instance(i) for i in idx]
+    objs = [category.instance(i) for i in training_indices(category)]
     scale = category_scale(objs)
     pts, sdf = zip(*(sdf_samples(o, scale, cfg.samples, seed=cfg.seed) for o in objs))
     return objs, scale, np.stack(pts), np.stack(sdf)

@@ -53,11 +53,20 @@ class VolumeSpec(StrictModel):
 
     @model_validator(mode="after")
     def _positive_size(self) -> VolumeSpec:
-        if self.kind == "box" and min(self.b) <= 0:
-            raise ValueError(f"a box region needs half sizes b > 0 (got b = {list(self.b)})")
-        if self.kind in ("sphere", "capsule") and not self.radius > 0:
-            raise ValueError(f"a {self.kind} region needs radius > 0 (got radius = {self.radius})")
+        problem = volume_size_problem(self.kind, self.b, self.radius)
+        if problem:
+            raise ValueError(problem)
         return self
+
+
+def volume_size_problem(kind: str, b, radius: float) -> str | None:
+    """Why a region volume has no positive size (box: half sizes ``b``; sphere, capsule:
+    ``radius``), or None."""
+    if kind == "box" and not min(b) > 0:
+        return f"a box region needs half sizes b > 0 (got b = {list(b)})"
+    if kind in ("sphere", "capsule") and not radius > 0:
+        return f"a {kind} region needs radius > 0 (got radius = {radius})"
+    return None
 
 
 class MeshInstanceSpec(StrictModel):

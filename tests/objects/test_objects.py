@@ -232,29 +232,32 @@ def _line_of(text: str, needle: str, after: int = 0) -> int:
     return next(i for i, line in enumerate(text.splitlines(), 1) if i > after and needle in line)
 
 
+def _check_fails(folder, spec, text: str) -> str:
+    """`categories check` of ``folder`` with ``text`` as its category.yaml: it must fail (exit 1,
+    no traceback); returns what it printed on stderr."""
+    spec.write_text(text)
+    r = run_dexfg(["categories", "check", str(folder)])
+    assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr
+    return r.stderr
+
+
 def test_category_check_refuses_each_validation_gap_with_file_line_and_value(tmp_path):
     folder, spec = _blocks_copy(tmp_path)
     text = spec.read_text()
     # a key given twice: both lines
-    spec.write_text(text + "name: other_blocks\n")
-    r = run_dexfg(["categories", "check", str(folder)])
-    assert r.returncode == 1 and "Traceback" not in r.stderr
+    err = _check_fails(folder, spec, text + "name: other_blocks\n")
     assert f"key 'name' is given twice, on line {_line_of(text, 'name: example_blocks')} and line " \
-           f"{len(text.splitlines()) + 1}" in r.stderr, r.stderr
+           f"{len(text.splitlines()) + 1}" in err, err
     # a region of negative size: the field and its value
     bad = text.replace("b: [0.022, 0.017, 0.004]", "b: [0.022, -0.017, 0.004]", 1)
-    spec.write_text(bad)
-    r = run_dexfg(["categories", "check", str(folder)])
-    assert r.returncode == 1
-    assert f"line {_line_of(bad, '- kind: box')} meshes[0].regions.top[0]" in r.stderr, r.stderr
-    assert "half sizes b > 0 (got b = [0.022, -0.017, 0.004])" in r.stderr
+    err = _check_fails(folder, spec, bad)
+    assert f"line {_line_of(bad, '- kind: box')} meshes[0].regions.top[0]" in err, err
+    assert "half sizes b > 0 (got b = [0.022, -0.017, 0.004])" in err
     # a keypoint off the surface: its line and value
     bad = text.replace("top_center: [0.0, 0.0, 0.03]", "top_center: [0.0, 0.0, 0.05]", 1)
-    spec.write_text(bad)
-    r = run_dexfg(["categories", "check", str(folder)])
-    assert r.returncode == 1
-    assert f"line {_line_of(bad, 'top_center: [0.0, 0.0, 0.05]')} meshes[0].keypoints.top_center" in r.stderr, r.stderr
-    assert "keypoint 'top_center' [0.0, 0.0, 0.05] is 20.0 mm off the surface" in r.stderr
+    err = _check_fails(folder, spec, bad)
+    assert f"line {_line_of(bad, 'top_center: [0.0, 0.0, 0.05]')} meshes[0].keypoints.top_center" in err, err
+    assert "keypoint 'top_center' [0.0, 0.0, 0.05] is 20.0 mm off the surface" in err
 
 
 def test_shape_weights_of_another_category_or_instance_set_are_refused(tmp_path):
