@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING
 import torch
 
 from dexfg_framework.contact.extract import contact_value
+from dexfg_framework.geometry.distance import set_distance
 from dexfg_framework.geometry.transforms import rotation_angle
 from dexfg_framework.optim.target import TargetBatch
 
@@ -106,8 +107,7 @@ def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target:
     if (w.lambda1 or w.lambda2) and t["any"]["pairs"]:
         idx, reg = t["pair_idx"], t["pair_reg"]  # (B, nS, Ks), (B, nR, Kr, 3)
         hand = torch.gather(pts, 1, idx.reshape(B, -1, 1).expand(-1, -1, 3))  # (B, nS * Ks, 3)
-        d = torch.cdist(hand, reg.reshape(B, -1, 3))  # (B, nS*Ks, nR*Kr)
-        d = d.reshape(B, idx.shape[1], idx.shape[2], reg.shape[1], reg.shape[2]).amin(dim=(2, 4)) * CM
+        d = set_distance(hand.reshape(*idx.shape, 3), reg) * CM  # (B, nS, nR)
         valid = t["pair_s"][:, :, None] & t["pair_r"][:, None, :]
         same = t["pair_same"]
         out["attraction"] = (d * (same & valid)).sum((1, 2))
