@@ -15,6 +15,7 @@ import statistics
 import time
 
 import numpy as np
+import dexfg_framework  # noqa: F401  (first: it sets OMP_WAIT_POLICY before torch loads OpenMP)
 import torch
 from scipy.spatial.transform import Rotation
 

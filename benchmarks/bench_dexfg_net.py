@@ -16,6 +16,7 @@ import statistics
 from dataclasses import replace
 
 import numpy as np
+import dexfg_framework  # noqa: F401  (first: it sets OMP_WAIT_POLICY before torch loads OpenMP)
 import torch
 
 from dexfg_framework.nets.features import RefineFeatures

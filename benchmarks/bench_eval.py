@@ -12,6 +12,7 @@ import argparse
 import statistics
 import time
 
+import dexfg_framework  # noqa: F401  (first: it sets OMP_WAIT_POLICY before torch loads OpenMP)
 import torch
 
 from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_grasp, functionality, grasp_quality

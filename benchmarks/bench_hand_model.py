@@ -19,6 +19,7 @@ import statistics
 import tempfile
 import time
 
+import dexfg_framework  # noqa: F401  (first: it sets OMP_WAIT_POLICY before torch loads OpenMP)
 import torch
 
 from dexfg_framework.hands.model import HandModel

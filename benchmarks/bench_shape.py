@@ -12,6 +12,7 @@ import argparse
 import statistics
 import time
 
+import dexfg_framework  # noqa: F401  (first: it sets OMP_WAIT_POLICY before torch loads OpenMP)
 import torch
 
 from dexfg_framework.contact.demo import load_demo

@@ -20,8 +20,6 @@ import statistics
 import tempfile
 import time
 
-import torch
-
 from dexfg_framework.synth.pipeline import SynthConfig, Synthesizer, config_with
 from dexfg_framework.versions import environment_line
 
@@ -84,8 +82,7 @@ def main() -> None:
         return
     syn = Synthesizer(args.hand, args.category, cfg)
     syn.synthesize_one(int(args.instances[0]))  # warm-up: caches (SDF grids, convex pieces, codes)
-    print(f"{args.hand} on {args.category}: {args.seeds} seeds x {args.steps} steps; torch {torch.__version__}, "
-          f"{torch.get_num_threads()} threads")
+    print(f"{args.hand} on {args.category}: {args.seeds} seeds x {args.steps} steps; {environment_line()}")
     stages: dict[str, list[float]] = {}
     for i in args.instances:
         rec = syn.synthesize_one(int(i))

@@ -1,13 +1,15 @@
 """The paper's simulation benchmark (Tables V, VI and the loss ablation), repeatable with one command.
 
-    python benchmarks/run_paper_benchmark.py --out out/paper_benchmark --report docs/evaluation/README.md
+    python benchmarks/run_paper_benchmark.py --out out/paper_benchmark --report docs/evaluation/report.md
+    python benchmarks/run_paper_benchmark.py --quick --out out/paper_benchmark_quick --report out/quick.md
 
 Setup, as the paper's: the ten categories, their four held-out test instances each, five grasps per
 instance and method; Allegro for the comparison with the baselines (DexPilot, GraspIt!-style,
 ContactGrasp-style; run as their sources are, without DexFG's MuJoCo refinement) and for the loss
 ablation (DexFG without refinement, one term removed at a time, as the paper's ablation); Schunk
 SVH for DexFG's own row. Every dataset and every evaluation is resumable: run it again after an
-interruption and it goes on. ``--instances`` / ``--rows`` run a smaller version (said in the report).
+interruption and it goes on. ``--instances`` / ``--rows`` run a smaller version (said in the report);
+``--quick`` is every row on one test instance per category.
 """
 from __future__ import annotations
 
@@ -83,7 +85,11 @@ def main(argv=None) -> int:
     ap.add_argument("--grasps", type=int, default=5, help="grasps per instance (paper: 5)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--evaluate-only", action="store_true")
+    ap.add_argument("--quick", action="store_true",
+                    help="one test instance per category (every row; under 15 min on the 2-core CI machine)")
     args = ap.parse_args(argv)
+    if args.quick:
+        args.instances = 1
     out = Path(args.out)
     jobs = [(r, c, str(out / r / c), args.instances, args.grasps) for r in args.rows for c in args.categories]
     t0 = time.perf_counter()
@@ -116,11 +122,14 @@ def main(argv=None) -> int:
             rm = [r for r in results if r["method"] == m]
             lines.append(f"| {m} | {len({r['category'] for r in rm})} | {len({(r['category'], r['instance']) for r in rm})}"
                          f" | {len(rm)} |")
+        masses = ("each category's mass from its category.yaml" if cfg.masses == "category"
+                  else "solid, 1000 kg/m³ x volume")
         setup = (f"Setup: the held-out test instances of each category, {args.grasps} grasps per object and method "
-                 f"(what each row holds is below). Command: `python benchmarks/run_paper_benchmark.py --out {args.out} "
-                 f"--report {args.report}` (`--rows`, `--instances` for a smaller run); this run: "
+                 f"(what each row holds is below). Command: `python benchmarks/run_paper_benchmark.py{' --quick' if args.quick else ''} "
+                 f"--out {args.out} --report {args.report}` (`--rows`, `--instances` for a smaller run); this run: "
                  f"{'tables from the datasets and evaluations made before (cached), ' if args.evaluate_only else f'synthesis {t_synth / 60:.1f} min, '}"
-                 f"{os.cpu_count()} CPU cores, {(time.perf_counter() - t0) / 60:.1f} min.\n\n" + "\n".join(lines) + f"\n\n{PAPER}\n")
+                 f"{os.cpu_count()} CPU cores, {(time.perf_counter() - t0) / 60:.1f} min"
+                 f"{' (--quick: one test instance per category)' if args.quick else ''}. Object masses: {masses}.\n\n" + "\n".join(lines) + f"\n\n{PAPER}\n")
         write_report(summary, results, args.report, cfg, "DexFG paper benchmark (simulation)", setup)
     return 0
 

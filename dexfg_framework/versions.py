@@ -1,6 +1,7 @@
 """The versions of the packages whose APIs and numbers DexFG depends on (for reports and bug reports)."""
 from __future__ import annotations
 
+import os
 from importlib import metadata
 
 #: Distributions named in benchmark output, ``dexfg --version`` and test-run headers.
@@ -27,4 +28,5 @@ def environment_line() -> str:
     """The versions line plus torch's thread count: what every benchmark prints beside its figures."""
     import torch  # here, not at the top: `dexfg --version` prints the versions without importing torch
 
-    return f"{versions_line()}; {torch.get_num_threads()} torch threads"
+    return (f"{versions_line()}; {torch.get_num_threads()} torch threads; "
+            f"OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY', 'unset')}")

@@ -7,8 +7,9 @@ instance (diffused contact, 5 seeds x 200 steps, MuJoCo-refined), two views each
 --against-demo CATEGORY: the demonstration beside Shadow's, Schunk SVH's and Allegro's refined grasps
 on the demonstrated instance (instance 0), to compare the gestures: docs/synthesis/<category>_vs_demo.png.
 --ablation: convergence steps of the optimisation from the mapping init vs the mean pose, direct
-joint mapping and fingertip-only retargeting (Shadow; refinement off), written as a table to
-docs/synthesis/README.md.
+joint mapping and fingertip-only retargeting (Shadow, all ten categories, --ablation-instances x
+--ablation-seeds runs each, in --workers processes; refinement off), written as tables to
+docs/synthesis/README.md and docs/synthesis/ablation.json.
 """
 from __future__ import annotations
 
@@ -16,6 +17,7 @@ import argparse
 import json
 from pathlib import Path
 
+import dexfg_framework  # noqa: F401  (first: it sets OMP_WAIT_POLICY before torch loads OpenMP)
 import torch
 
 from dexfg_framework.contact.author import pose_to_wrist
@@ -98,39 +100,88 @@ def _steps_to(curve: list[float], level: float) -> int:
     return len(curve)
 
 
-def ablation(instance: int) -> None:
-    rows, table = [], {}
-    for cat in CATEGORIES:
-        curves = {}
-        for init in INITS:
-            syn = Synthesizer("shadow", cat, config_with(SynthConfig(), init=init, refine=False))
-            rec = syn.synthesize_one(instance)
-            curves[init] = rec["loss_curve"]
-            print(f"{cat} {init}: loss {rec['loss_start']:.1f} -> {rec['losses']['total']:.1f}", flush=True)
-        finals = {k: min(c) for k, c in curves.items()}
-        lo, hi = min(finals.values()), max(c[0] for c in curves.values())
-        level = max(finals.values()) + 0.01 * (hi - lo)  # a loss every init reaches
-        steps = {k: _steps_to(c, level) for k, c in curves.items()}
-        table[cat] = {"level": level, "steps": steps, "final": finals, "start": {k: c[0] for k, c in curves.items()}}
-        ratio = {k: steps[k] / max(steps["mapping"], 1) for k in INITS[1:]}
-        rows.append(f"| {cat} | " + " | ".join(f"{steps[k]}" for k in INITS) + " | "
-                    + " | ".join(f"{ratio[k]:.1f}x" for k in INITS[1:]) + " | "
-                    + " | ".join(f"{finals[k]:.1f}" for k in INITS) + " |")
+ABLATION_CATEGORIES = ["mug", "spray_bottle", "knife", "pen", "key", "scissors", "hammer", "camera", "flashlight",
+                       "phone"]
+
+
+def _convergence_steps(curves: dict[str, list[float]]) -> tuple[dict[str, int], dict[str, int]]:
+    """Each init's convergence step, two ways: ``shared``, the first step its best-so-far loss reaches
+    a level every init reaches (the worst final loss plus 1 % of the loss range), so a better start
+    counts; ``own``, the first step it comes within 1 % of its own decrease of its own final loss (the
+    paper's "converges" read off each curve)."""
+    finals = {k: min(c) for k, c in curves.items()}
+    lo, hi = min(finals.values()), max(c[0] for c in curves.values())
+    level = max(finals.values()) + 0.01 * (hi - lo)
+    shared = {k: _steps_to(c, level) for k, c in curves.items()}
+    own = {k: _steps_to(c, finals[k] + 0.01 * (c[0] - finals[k])) for k, c in curves.items()}
+    return shared, own
+
+
+def _ablation_job(job: tuple[str, str, int, list[int], str]) -> list[tuple[str, str, int, int, list[float]]]:
+    category, init, seed, instances, hand = job
+    torch.set_num_threads(1)
+    syn = Synthesizer(hand, category, config_with(SynthConfig(), init=init, refine=False, seed=seed))
+    return [(category, init, seed, i, syn.synthesize_one(i)["loss_curve"]) for i in instances]
+
+
+def _mean_sd(values: list[float]) -> str:
+    t = torch.tensor(values, dtype=torch.float64)
+    return f"{float(t.mean()):.0f} ± {float(t.std()) if len(values) > 1 else 0.0:.0f}"
+
+
+def ablation(instances: list[int], seeds: list[int], workers: int, hand: str = "shadow") -> None:
+    """Convergence steps of every init on every category, over ``instances`` x ``seeds`` runs."""
+    import multiprocessing as mp
+
+    jobs = [(c, init, s, instances, hand) for c in ABLATION_CATEGORIES for init in INITS for s in seeds]
+    runs: dict[tuple[str, int, int], dict[str, list[float]]] = {}
+    with mp.get_context("spawn").Pool(workers) as pool:
+        for done in pool.imap_unordered(_ablation_job, jobs):
+            for category, init, seed, i, curve in done:
+                runs.setdefault((category, seed, i), {})[init] = curve
+            print(f"{done[0][0]} {done[0][1]} seed {done[0][2]}: done", flush=True)
+    table: dict[str, dict] = {}
+    for (category, seed, i), curves in sorted(runs.items()):
+        shared, own = _convergence_steps(curves)
+        entry = table.setdefault(category, {"runs": []})
+        entry["runs"].append({"instance": i, "seed": seed, "shared": shared, "own": own,
+                              "start": {k: c[0] for k, c in curves.items()},
+                              "final": {k: min(c) for k, c in curves.items()}})
     (OUT / "ablation.json").write_text(json.dumps(table, indent=1))
+    _ablation_readme(table, hand, instances, seeds)
+
+
+def _ablation_rows(table: dict, definition: str) -> list[str]:
+    rows = []
+    for category, entry in table.items():
+        steps = {k: [r[definition][k] for r in entry["runs"]] for k in INITS}
+        mean = {k: sum(v) / len(v) for k, v in steps.items()}
+        rows.append(f"| {category} | " + " | ".join(_mean_sd(steps[k]) for k in INITS) + " | "
+                    + " | ".join(f"{mean[k] / max(mean['mapping'], 1.0):.1f}x" for k in INITS[1:]) + " |")
+    return rows
+
+
+def _ablation_readme(table: dict, hand: str, instances: list[int], seeds: list[int]) -> None:
+    n = len(instances) * len(seeds)
+    head = ["| category | mapping | mean pose | direct joint | fingertip | mean / mapping | direct / mapping | "
+            "fingertip / mapping |", "|---|---|---|---|---|---|---|---|"]
     text = ["# Grasp synthesis", "",
             "Pictures: `<hand>.png`, each hand on instance 1 of mug, spray bottle, knife and pen (contact diffused",
             "from the demonstration on instance 0), 5 seeds x 200 steps, refined in MuJoCo "
             "(`scripts/render_synthesis_docs.py --renders`).", "",
             *[f"![]({h}.png)" for h in HANDS], "",
             "## Ablation: initialisation", "",
-            f"Shadow on instance {instance} of each category, 5 seeds x 200 steps, no refinement "
-            "(`scripts/render_synthesis_docs.py --ablation`).",
-            "Convergence steps: the first step at which the best seed's loss reaches a level every init reaches",
-            "(the worst final loss plus 1 % of the loss range), so a better start counts. Ratios: steps of the",
-            "other inits over the mapping's (counted as at least 1); the paper reports 3.3-5.6x for the mean pose.",
-            "", "| category | mapping | mean pose | direct joint | fingertip | mean / mapping | direct / mapping | "
-            "fingertip / mapping | final loss (mapping, mean, direct, fingertip) |||| ",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|", *rows, ""]
+            f"{hand} on the ten categories, instances {', '.join(map(str, instances))} x seeds "
+            f"{', '.join(map(str, seeds))} ({n} runs per category and init), 5 seeds x 200 steps each, no "
+            "refinement (`scripts/render_synthesis_docs.py --ablation`). Steps to convergence, mean ± standard "
+            "deviation over the runs; ratios: the other init's mean steps over the mapping's (at least 1). "
+            "The paper reports 3.3-5.6x for the mean pose and 1.7-3.3x for direct joint mapping.", "",
+            "**Shared level**: the first step at which the best-so-far loss reaches a level every init of the "
+            "run reaches (the worst final loss plus 1 % of the loss range), so a better start counts.", "",
+            *head, *_ablation_rows(table, "shared"), "",
+            "**Own convergence**: the first step within 1 % of the init's own decrease from its own final loss "
+            "(how far along its own curve each init is, whatever level it ends at).", "",
+            *head, *_ablation_rows(table, "own"), ""]
     (OUT / "README.md").write_text("\n".join(text) + _against_demo_section())
 
 
@@ -150,10 +201,13 @@ def main() -> None:
     ap.add_argument("--ablation", action="store_true")
     ap.add_argument("--against-demo", metavar="CATEGORY")
     ap.add_argument("--instance", type=int, default=1)
+    ap.add_argument("--ablation-instances", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--ablation-seeds", type=int, nargs="+", default=[0, 1])
+    ap.add_argument("--workers", type=int, default=2)
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     if args.ablation:
-        ablation(args.instance)
+        ablation(args.ablation_instances, args.ablation_seeds, args.workers)
     if args.renders:
         renders(args.instance)
     if args.against_demo:

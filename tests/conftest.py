@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+import dexfg_framework  # noqa: F401  (before torch: it sets OMP_WAIT_POLICY)
+
 from support import EXAMPLE_HAND, HAND_DIR
 
 

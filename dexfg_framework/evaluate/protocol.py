@@ -102,7 +102,7 @@ def _rot(axis: int, angle: float) -> np.ndarray:
 
 def simulate_success(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torch.Tensor,
                      cfg: SimProtocol = SimProtocol(),
-                     q_command: torch.Tensor | None = None) -> dict:
+                     q_command: torch.Tensor | None = None, watch: Watch | None = None) -> dict:
     """Run the SR protocol on grasp (1, Ja) ``q`` at palm pose (1, 4, 4) ``wrist`` (object frame).
 
     ``q_command``: the servo targets that hold the grasp (a refined grasp's optimised joints, which the
@@ -111,39 +111,65 @@ def simulate_success(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: 
 
     Returns ``success`` (bool), ``failed_phase`` (None, "squeeze", "lift", "shake_tx", ...),
     ``max_drift_cm``, ``max_tilt_deg`` and ``lifted_cm``.
+
+    ``watch(moment, m, d)``, when given, sees the scene (MuJoCo model and data) at each moment:
+    "start", "settled", the end of "squeeze" and of every carry phase, "lost in PHASE" where the hold
+    fails, and "after" (half a second later, the palm still) -- for pictures of a run; it must not
+    change ``d``.
     """
     table_z = float(obj.mesh.bounds[0, 2]) - 1e-4
     m, idx = build(model, obj, cfg, table_z)
     d, qc, W = _reset(m, idx, model, q, wrist, q_command)
-    run = _ProtocolRun(m, d, idx, model, cfg)
+    run = _ProtocolRun(m, d, idx, model, cfg, watch)
     z0 = _object_pose(d, idx)[0][2]
+    run.look("start")
     run.settle_and_squeeze(qc)
     if not run.held():
-        run.out["failed_phase"] = "squeeze"
-        return run.out
+        return run.lost("squeeze")
+    run.look("squeeze")
     for phase, seconds, pose_at in _carry_phases(W, cfg):
         if not run.move(phase, seconds, pose_at):
-            return run.out
+            return run.lost(phase)
+        run.look(phase)
     run.out["lifted_cm"] = 100 * float(_object_pose(d, idx)[0][2] - z0)
     if run.out["lifted_cm"] < 100 * cfg.min_lift:
-        run.out["failed_phase"] = "lift"
-        return run.out
+        return run.lost("lift")
     run.out["success"] = True
     return run.out
+
+
+#: ``watch(moment, mujoco_model, mujoco_data)`` of :func:`simulate_success`
+Watch = Callable[[str, Any, Any], None]
 
 
 class _ProtocolRun:
     """One SR run in progress: the scene, the object's pose in the palm frame after the squeeze (the
     reference that ``held`` compares with) and the report being filled."""
 
-    def __init__(self, m, d, idx, model: HandModel, cfg: SimProtocol):
-        self.m, self.d, self.idx, self.model, self.cfg = m, d, idx, model, cfg
+    def __init__(self, m, d, idx, model: HandModel, cfg: SimProtocol, watch: Watch | None = None):
+        self.m, self.d, self.idx, self.model, self.cfg, self.watch = m, d, idx, model, cfg, watch
         self.out: dict[str, Any] = {"success": False, "failed_phase": None, "max_drift_cm": 0.0,
                                     "max_tilt_deg": 0.0, "lifted_cm": 0.0}
         self.ref_p, self.ref_R = np.zeros(3), np.eye(3)
 
     def steps(self, seconds: float) -> int:
         return max(int(round(seconds / self.cfg.timestep)), 1)
+
+    def look(self, moment: str) -> None:
+        if self.watch is not None:
+            self.watch(moment, self.m, self.d)
+
+    def lost(self, phase: str) -> dict:
+        """The report of a run that lost the object in ``phase`` (watched then, and half a second on)."""
+        import mujoco  # lazy: MuJoCo, only when simulating
+
+        self.out["failed_phase"] = phase
+        if self.watch is not None:
+            self.look(f"lost in {phase}")
+            for _ in range(self.steps(0.5)):
+                mujoco.mj_step(self.m, self.d)
+            self.look("after")
+        return self.out
 
     def settle_and_squeeze(self, qc: np.ndarray) -> None:
         """Let the reset grasp settle with servos at ``qc``, ramp them to the squeeze targets, then record
@@ -153,6 +179,7 @@ class _ProtocolRun:
         m, d = self.m, self.d
         for _ in range(self.steps(self.cfg.settle_s)):
             mujoco.mj_step(m, d)
+        self.look("settled")
         q_sq = squeeze_targets(self.model, qc, self.cfg)
         n = self.steps(self.cfg.squeeze_s)
         for k in range(n):
@@ -176,8 +203,8 @@ class _ProtocolRun:
         return drift <= self.cfg.max_drift and tilt <= self.cfg.max_tilt_deg
 
     def move(self, phase: str, seconds: float, pose_at: Callable[[float], np.ndarray]) -> bool:
-        """Drive the palm along ``pose_at(a)``, a in (0, 1], checking the hold every 10 steps; False (and
-        ``failed_phase`` set) as soon as the object is lost."""
+        """Drive the palm along ``pose_at(a)``, a in (0, 1], checking the hold every 10 steps; False as soon
+        as the object is lost."""
         import mujoco  # lazy: MuJoCo, only when simulating
 
         n = self.steps(seconds)
@@ -185,7 +212,6 @@ class _ProtocolRun:
             set_palm(self.m, self.d, self.idx, self.model, pose_at((k + 1) / n))
             mujoco.mj_step(self.m, self.d)
             if k % 10 == 9 and not self.held():
-                self.out["failed_phase"] = phase
                 return False
         return True
 

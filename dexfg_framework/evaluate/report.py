@@ -29,6 +29,13 @@ SUMMARY_METRICS = ["success_rate", "eps_quality", "eps_graspit_l1", "eps_graspit
                    "penetration_depth_cm", "penetration_volume_cm3", "self_penetration_depth_cm",
                    "self_penetration_volume_cm3", "precision", "recall"]
 _FIELD = {"success_rate": "success", "object_displacement": "object_displacement_cm"}
+#: The SR protocol's phases in the order they run (evaluate.protocol).
+PHASES = ["squeeze", "lift", "hold", "shake_tx", "shake_ty", "shake_tz", "shake_rx", "shake_ry", "shake_rz"]
+EPS_NOTE = ("eps: Ferrari-Canny quality of the grasp's contacts (object samples within 2 mm of the hand, "
+            "friction mu 0.5, 8-edge cones). The headline column is GraspIt!'s L-infinity variant (unit normal "
+            "force per contact, torque over the object's largest radius from its centre of mass), the one at the "
+            "paper's magnitude; GraspIt!'s L1, DexGraspNet's Q1 and DexFG's own normalisation beside it "
+            "(docs/evaluation/README.md gives each definition).")
 
 
 def method_label(manifest: dict) -> str:
@@ -133,17 +140,23 @@ def _mean(values) -> float | None:
 
 def summarise(results: list[dict]) -> dict:
     """The summary JSON of a list of per-grasp results: overall, per method and per category."""
-    def block(rs):
-        out = {"n_grasps": len(rs)}
+    def block(rs: list[dict]) -> dict:
+        out: dict = {"n_grasps": len(rs)}
         for name in SUMMARY_METRICS:
             field = _FIELD.get(name, name)
             vals = [r.get(field) for r in rs]
             out[name] = _mean([float(v) for v in vals if v is not None])
-        od = [r.get("object_displacement_cm") for r in rs if r.get("object_displacement_cm") is not None]
+        od = [float(r["object_displacement_cm"]) for r in rs if r.get("object_displacement_cm") is not None]
         out["object_displacement_median"] = round(float(np.median(od)), 6) if od else None
         t = [r.get("time_planning_s") for r in rs if r.get("time_planning_s") is not None]
         out["seconds_per_grasp"] = _mean(t)
         out["eval_seconds_per_grasp"] = _mean([r.get("eval_seconds") for r in rs])
+        phases: dict[str, int] = {}
+        for r in rs:
+            if r.get("success") is False:
+                phase = str(r.get("failed_phase") or "unknown")
+                phases[phase] = phases.get(phase, 0) + 1
+        out["failed_phases"] = dict(sorted(phases.items()))
         return out
 
     methods = sorted({r.get("method", "?") for r in results})
@@ -175,18 +188,42 @@ def markdown_tables(summary: dict) -> str:
         row = [_fmt(e["categories"].get(c, {}).get("success_rate"), 2) for c in cats]
         lines.append(f"| {m} | {_fmt(e['seconds_per_grasp'], 2)} | " + " | ".join(row)
                      + f" | {_fmt(e['success_rate'], 3)} |")
-    lines += ["", "### Quality, functionality and penetration (the paper's Table VI)", "",
-              "| method | grasps | eps-quality | eps L1 (GraspIt!) | eps L-inf (GraspIt!) | Q1 (DexGraspNet) "
+    lines += ["", "### Quality, functionality and penetration (the paper's Table VI)", "", EPS_NOTE, "",
+              "| method | grasps | eps (GraspIt! L-inf) | eps L1 (GraspIt!) | Q1 (DexGraspNet) | eps (DexFG's own) "
               "| HRD (rad) | precision | recall | pen. depth (cm) | pen. volume (cm³) "
               "| self-pen. depth (cm) | self-pen. volume (cm³) | OD median (cm) |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for m, e in methods.items():
-        lines.append(f"| {m} | {e['n_grasps']} | {_fmt(e['eps_quality'])} | {_fmt(e.get('eps_graspit_l1'))} | "
-                     f"{_fmt(e.get('eps_graspit_linf'))} | {_fmt(e.get('q1_dexgraspnet'))} | "
+        lines.append(f"| {m} | {e['n_grasps']} | {_fmt(e.get('eps_graspit_linf'))} | {_fmt(e.get('eps_graspit_l1'))} | "
+                     f"{_fmt(e.get('q1_dexgraspnet'))} | {_fmt(e['eps_quality'])} | "
                      f"{_fmt(e['hand_rotation_distance'], 2)} | "
                      f"{_fmt(e['precision'])} | {_fmt(e['recall'])} | {_fmt(e['penetration_depth_cm'], 2)} | "
                      f"{_fmt(e['penetration_volume_cm3'], 2)} | {_fmt(e['self_penetration_depth_cm'], 2)} | "
                      f"{_fmt(e['self_penetration_volume_cm3'], 2)} | {_fmt(e['object_displacement_median'], 2)} |")
+    failures = failure_table(summary)
+    if failures:
+        lines += ["", failures]
+    return "\n".join(lines) + "\n"
+
+
+def failure_table(summary: dict, below: float = 0.85) -> str:
+    """Where the SR protocol loses the grasps of every (method, category) under ``below``: failures
+    per phase (squeeze, lift, hold, each shake), as a Markdown table ("" when none is under)."""
+    rows = []
+    for m, e in summary["methods"].items():
+        for c, b in sorted(e["categories"].items()):
+            if b.get("success_rate") is not None and b["success_rate"] < below and b.get("failed_phases"):
+                rows.append((m, c, b))
+    if not rows:
+        return ""
+    phases = [p for p in PHASES if any(p in b["failed_phases"] for *_, b in rows)]
+    phases += sorted({p for *_, b in rows for p in b["failed_phases"]} - set(phases))
+    lines = [f"### Where the grasps fail (categories with SR under {below}; failed grasps per phase)", "",
+             "| method | category | grasps | SR | " + " | ".join(phases) + " |",
+             "|---|---|---|---|" + "---|" * len(phases)]
+    for m, c, b in rows:
+        lines.append(f"| {m} | {c} | {b['n_grasps']} | {_fmt(b['success_rate'], 2)} | "
+                     + " | ".join(str(b["failed_phases"].get(p, 0)) for p in phases) + " |")
     return "\n".join(lines) + "\n"
 
 

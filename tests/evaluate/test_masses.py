@@ -37,9 +37,19 @@ def test_the_protocol_uses_the_given_mass_and_a_heavy_object_slips(gripper):
     W[0, :3, :3] = torch.tensor([[1.0, 0, 0], [0, -1.0, 0], [0, 0, -1.0]], dtype=torch.float64)
     W[0, 2, 3] = 0.115
     q, q_cmd = torch.tensor([[0.015]], dtype=torch.float64), torch.tensor([[0.005]], dtype=torch.float64)
-    assert simulate_success(gripper, box, q, W, SimProtocol(object_mass_kg=0.1), q_command=q_cmd)["success"]
-    heavy = simulate_success(gripper, box, q, W, SimProtocol(object_mass_kg=20.0), q_command=q_cmd)
+    held_moments, lost_moments = [], []
+    light = simulate_success(gripper, box, q, W, SimProtocol(object_mass_kg=0.1), q_command=q_cmd,
+                             watch=lambda moment, m, d: held_moments.append((moment, float(d.time))))
+    assert light["success"]
+    heavy = simulate_success(gripper, box, q, W, SimProtocol(object_mass_kg=20.0), q_command=q_cmd,
+                             watch=lambda moment, m, d: lost_moments.append((moment, float(d.time))))
     assert not heavy["success"] and heavy["failed_phase"] is not None
+    # the watch sees every moment of the protocol, in order, and where a run loses the object
+    assert [m for m, _ in held_moments] == ["start", "settled", "squeeze", "lift", "hold", "shake_tx", "shake_ty",
+                                            "shake_tz", "shake_rx", "shake_ry", "shake_rz"]
+    assert [t for _, t in held_moments] == sorted(t for _, t in held_moments)
+    assert [m for m, _ in lost_moments][-2:] == [f"lost in {heavy['failed_phase']}", "after"]
+    assert lost_moments[-1][1] == pytest.approx(lost_moments[-2][1] + 0.5, abs=0.01)
 
 
 def test_the_evaluator_takes_the_category_mass_unless_solid_is_asked_for():
