@@ -9,7 +9,7 @@ ContactGrasp-style; run as their sources are, without DexFG's MuJoCo refinement)
 ablation (DexFG without refinement, one term removed at a time, as the paper's ablation); Schunk
 SVH for DexFG's own row. Every dataset and every evaluation is resumable: run it again after an
 interruption and it goes on. ``--instances`` / ``--rows`` run a smaller version (said in the report);
-``--quick`` is every row on one test instance per category.
+``--quick`` is the five comparison rows on one test instance per category.
 """
 from __future__ import annotations
 
@@ -79,17 +79,25 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="out/paper_benchmark")
     ap.add_argument("--report", default=None, help="Markdown report (CSV and plots beside it)")
-    ap.add_argument("--rows", nargs="+", default=list(ROWS), choices=list(ROWS))
+    ap.add_argument("--rows", nargs="+", default=None, choices=list(ROWS),
+                    help="default: every row (--quick: the five comparison rows)")
     ap.add_argument("--categories", nargs="+", default=CATEGORIES)
     ap.add_argument("--instances", type=int, default=4, help="test instances per category (paper: 4)")
     ap.add_argument("--grasps", type=int, default=5, help="grasps per instance (paper: 5)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--evaluate-only", action="store_true")
     ap.add_argument("--quick", action="store_true",
-                    help="one test instance per category (every row; under 15 min on the 2-core CI machine)")
+                    help="one test instance per category and the five comparison rows (Tables V and VI; "
+                         "the loss ablation only when --rows names it)")
     args = ap.parse_args(argv)
     if args.quick:
         args.instances = 1
+    command = ("python benchmarks/run_paper_benchmark.py" + (" --quick" if args.quick else "")
+               + (f" --rows {' '.join(args.rows)}" if args.rows else "")
+               + (f" --instances {args.instances}" if args.instances != 4 and not args.quick else "")
+               + f" --out {args.out} --report {args.report}")
+    if args.rows is None:
+        args.rows = [r for r in ROWS if not (args.quick and r.startswith("ablation_"))]
     out = Path(args.out)
     jobs = [(r, c, str(out / r / c), args.instances, args.grasps) for r in args.rows for c in args.categories]
     t0 = time.perf_counter()
@@ -125,8 +133,8 @@ def main(argv=None) -> int:
         masses = ("each category's mass from its category.yaml" if cfg.masses == "category"
                   else "solid, 1000 kg/m³ x volume")
         setup = (f"Setup: the held-out test instances of each category, {args.grasps} grasps per object and method "
-                 f"(what each row holds is below). Command: `python benchmarks/run_paper_benchmark.py{' --quick' if args.quick else ''} "
-                 f"--out {args.out} --report {args.report}` (`--rows`, `--instances` for a smaller run); this run: "
+                 f"(what each row holds is below). Command: `{command}` "
+                 f"(`--rows`, `--instances`, `--quick` for a smaller run); this run: "
                  f"{'tables from the datasets and evaluations made before (cached), ' if args.evaluate_only else f'synthesis {t_synth / 60:.1f} min, '}"
                  f"{os.cpu_count()} CPU cores, {(time.perf_counter() - t0) / 60:.1f} min"
                  f"{' (--quick: one test instance per category)' if args.quick else ''}. Object masses: {masses}.\n\n" + "\n".join(lines) + f"\n\n{PAPER}\n")

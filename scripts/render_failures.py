@@ -49,10 +49,11 @@ class StripRecorder:
                 m.geom_rgba[g] = (0.95, 0.55, 0.15, 1.0) if name.startswith("obj_g") else (0.6, 0.62, 0.68, 1.0)
             self.renderer = mujoco.Renderer(m, SIZE, SIZE)
             self.body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "object")
-            self.start = d.xpos[self.body].copy()
+            size = max(float(m.geom_rbound[g]) for g in range(m.ngeom) if m.geom_bodyid[g] == self.body)
+            self.distance = float(np.clip(6.0 * size, 0.35, 0.7))  # small objects closer
         cam = mujoco.MjvCamera()
-        cam.lookat[:] = self.start + np.array([0.0, 0.0, 0.06])  # the lift's midpoint: start and lift in view
-        cam.distance, cam.azimuth, cam.elevation = 0.42, 135.0, -25.0
+        cam.lookat[:] = d.xpos[self.body]  # following the object: the table's edge shows how far it rose
+        cam.distance, cam.azimuth, cam.elevation = self.distance, 135.0, -25.0
         self.renderer.update_scene(d, camera=cam)
         self.frames.append((moment, self.renderer.render().copy()))
 
@@ -99,8 +100,8 @@ def _strip(row: dict, cfg: EvalConfig, path: Path) -> str:
         ax.imshow(img)
         ax.set_title(moment, fontsize=7, color="firebrick" if moment.startswith("lost") else "black")
         ax.axis("off")
-    fig.suptitle(f"{row['method']}, {record['key']}: lost in {row['failed_phase']} "
-                 f"(drift {row.get('max_drift_cm', 0):.1f} cm)", fontsize=8)
+    fig.suptitle(f"{row['method']}, {record['key']}: lost in {row['failed_phase']} (largest drift "
+                 f"{sr['max_drift_cm']:.1f} cm, tilt {sr['max_tilt_deg']:.0f} deg in the palm frame)", fontsize=8)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path)
@@ -124,7 +125,7 @@ def main(argv=None) -> int:
             if b["success_rate"] is None or b["success_rate"] >= BELOW or not b["failed_phases"]:
                 continue
             rows = [r for r in results if r["method"] == m and r["category"] == c]
-            png = out.parent / "failures" / f"{m.replace('/', '_').replace(' ', '')}_{c}.png"
+            png = out.parent / out.stem / f"{m.replace('/', '_').replace(' ', '')}_{c}.png"
             key = _strip(_pick(rows), cfg, png)
             print(f"{m} {c}: {key} -> {png}", flush=True)
             lines += [f"**{m}, {c}** (SR {b['success_rate']:.2f}): {key}", "", f"![]({png.relative_to(out.parent)})", ""]

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import statistics
 from pathlib import Path
 
 import dexfg_framework  # noqa: F401  (first: it sets OMP_WAIT_POLICY before torch loads OpenMP)
@@ -152,12 +153,17 @@ def ablation(instances: list[int], seeds: list[int], workers: int, hand: str = "
 
 
 def _ablation_rows(table: dict, definition: str) -> list[str]:
-    rows = []
+    """Table rows per category, and a last one: the median ratio over the categories."""
+    rows, ratios = [], {k: [] for k in INITS[1:]}
     for category, entry in table.items():
         steps = {k: [r[definition][k] for r in entry["runs"]] for k in INITS}
         mean = {k: sum(v) / len(v) for k, v in steps.items()}
+        for k in INITS[1:]:
+            ratios[k].append(mean[k] / max(mean["mapping"], 1.0))
         rows.append(f"| {category} | " + " | ".join(_mean_sd(steps[k]) for k in INITS) + " | "
-                    + " | ".join(f"{mean[k] / max(mean['mapping'], 1.0):.1f}x" for k in INITS[1:]) + " |")
+                    + " | ".join(f"{ratios[k][-1]:.1f}x" for k in INITS[1:]) + " |")
+    rows.append("| **median over the categories** | | | | | "
+                + " | ".join(f"**{statistics.median(v):.1f}x**" for v in ratios.values()) + " |")
     return rows
 
 
