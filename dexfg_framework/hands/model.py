@@ -385,9 +385,10 @@ class HandModel:
         t = T_world_shape[..., :3, 3]
         # local coordinates of every point in every shape frame, R^T (x - t), as x R - t R: one
         # (B, N, 3) x (B, 3, 3S) product instead of a (B, N, S, 3) difference and a batched 3x3 product
-        B, S = R.shape[:2]
-        R_cols = R.permute(0, 2, 1, 3).reshape(B, 3, 3 * S)  # [b, j, 3s + i] = R[b, s, j, i]
-        local = (x @ R_cols).reshape(B, -1, S, 3) - (t[:, :, None, :] @ R)[:, None, :, 0]  # (B, N, S, 3)
+        S = R.shape[1]
+        R_cols = R.permute(0, 2, 1, 3).reshape(R.shape[0], 3, 3 * S)  # [b, j, 3s + i] = R[b, s, j, i]
+        xR = x @ R_cols  # (B, N, 3S); a batch of 1 on either side broadcasts
+        local = xR.reshape(*xR.shape[:2], S, 3) - (t[:, :, None, :] @ R)[:, None, :, 0]  # (B, N, S, 3)
         out = []
         for kind, (s, e) in self._kind_slices.items():
             if e == s:

@@ -107,6 +107,11 @@ def test_hand_signed_distance_sign_and_value():
     # per-link distances: the minimum over links is the hand distance
     per = m.signed_distance(T, outside, per_link=True)
     torch.testing.assert_close(per.min(-1).values, d_out)
+    # one pose against a batch of point sets, and a batch of poses against one set, broadcast
+    sets = torch.stack([outside[0], inside[0], outside[0].flip(0)])  # (3, P, 3)
+    torch.testing.assert_close(m.signed_distance(T, sets)[1], d_in[0])
+    T3 = m.forward_kinematics(q.expand(3, -1))
+    torch.testing.assert_close(m.signed_distance(T3, outside), d_out.expand(3, -1))
 
 
 def test_self_penetration_rises_when_fingers_are_driven_into_each_other():
