@@ -24,8 +24,8 @@ sys.path.insert(0, str(ROOT))
 import numpy as np  # noqa: E402
 
 from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_grasp  # noqa: E402
-from dexfg_framework.evaluate.protocol import simulate_success  # noqa: E402
-from dexfg_framework.evaluate.report import (EVAL_FILE, PHASES, _cached_results, failure_table,  # noqa: E402
+from dexfg_framework.evaluate.protocol import PHASES, simulate_success  # noqa: E402
+from dexfg_framework.evaluate.report import (EVAL_FILE, _cached_results, failure_table,  # noqa: E402
                                              method_label, summarise)
 from dexfg_framework.synth.dataset import GraspDataset  # noqa: E402
 

@@ -216,6 +216,10 @@ class _ProtocolRun:
         return True
 
 
+#: The SR protocol's phases in the order they run: the names ``failed_phase`` takes.
+PHASES = ("squeeze", "lift", "hold", *(f"shake_t{a}" for a in "xyz"), *(f"shake_r{a}" for a in "xyz"))
+
+
 def _carry_phases(W: np.ndarray, cfg: SimProtocol) -> list[tuple[str, float, Callable[[float], np.ndarray]]]:
     """The protocol after the squeeze, as (phase, seconds, palm pose (4, 4) at progress a): lift, hold,
     shake along x, y, z, then about x, y, z (about the lifted palm's origin)."""

@@ -18,6 +18,7 @@ import numpy as np
 
 from dexfg_framework.atomic import atomic_write
 from dexfg_framework.evaluate.metrics import EvalConfig, evaluate_records
+from dexfg_framework.evaluate.protocol import PHASES
 from dexfg_framework.optim.losses import LossWeights
 from dexfg_framework.synth.dataset import EVAL_LOCK_FILE, GraspDataset, WriterLock
 from dexfg_framework.synth.pipeline import LOSS_GROUPS
@@ -29,8 +30,6 @@ SUMMARY_METRICS = ["success_rate", "eps_quality", "eps_graspit_l1", "eps_graspit
                    "penetration_depth_cm", "penetration_volume_cm3", "self_penetration_depth_cm",
                    "self_penetration_volume_cm3", "precision", "recall"]
 _FIELD = {"success_rate": "success", "object_displacement": "object_displacement_cm"}
-#: The SR protocol's phases in the order they run (evaluate.protocol).
-PHASES = ["squeeze", "lift", "hold", "shake_tx", "shake_ty", "shake_tz", "shake_rx", "shake_ry", "shake_rz"]
 EPS_NOTE = ("eps: Ferrari-Canny quality of the grasp's contacts (object samples within 2 mm of the hand, "
             "friction mu 0.5, 8-edge cones). The headline column is GraspIt!'s L-infinity variant (unit normal "
             "force per contact, torque over the object's largest radius from its centre of mass), the one at the "

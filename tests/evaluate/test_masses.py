@@ -8,7 +8,7 @@ import trimesh
 
 from support import run_dexfg
 from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator
-from dexfg_framework.evaluate.protocol import SimProtocol, build, simulate_success
+from dexfg_framework.evaluate.protocol import PHASES, SimProtocol, build, simulate_success
 from dexfg_framework.objects.mesh import ObjectMesh
 from dexfg_framework.registry import get_registry
 
@@ -45,8 +45,8 @@ def test_the_protocol_uses_the_given_mass_and_a_heavy_object_slips(gripper):
                              watch=lambda moment, m, d: lost_moments.append((moment, float(d.time))))
     assert not heavy["success"] and heavy["failed_phase"] is not None
     # the watch sees every moment of the protocol, in order, and where a run loses the object
-    assert [m for m, _ in held_moments] == ["start", "settled", "squeeze", "lift", "hold", "shake_tx", "shake_ty",
-                                            "shake_tz", "shake_rx", "shake_ry", "shake_rz"]
+    assert [m for m, _ in held_moments] == ["start", "settled", *PHASES]
+    assert PHASES[:3] == ("squeeze", "lift", "hold") and len(PHASES) == 9
     assert [t for _, t in held_moments] == sorted(t for _, t in held_moments)
     assert [m for m, _ in lost_moments][-2:] == [f"lost in {heavy['failed_phase']}", "after"]
     assert lost_moments[-1][1] == pytest.approx(lost_moments[-2][1] + 0.5, abs=0.01)
