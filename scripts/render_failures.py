@@ -25,8 +25,9 @@ import numpy as np  # noqa: E402
 
 from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_grasp  # noqa: E402
 from dexfg_framework.evaluate.protocol import PHASES, simulate_success  # noqa: E402
-from dexfg_framework.evaluate.report import (EVAL_FILE, _cached_results, failure_table,  # noqa: E402
-                                             method_label, summarise)
+from dexfg_framework.atomic import atomic_write  # noqa: E402
+from dexfg_framework.evaluate.report import (EVAL_FILE, _cached_results, failing_cells,  # noqa: E402
+                                             failure_table, method_label, summarise)
 from dexfg_framework.synth.dataset import GraspDataset  # noqa: E402
 
 BELOW = 0.85
@@ -120,16 +121,13 @@ def main(argv=None) -> int:
     summary = summarise(results)
     out = Path(args.out)
     lines = ["# Where the SR protocol loses grasps", "", args.intro, "", failure_table(summary, BELOW), ""]
-    for m, e in summary["methods"].items():
-        for c, b in sorted(e["categories"].items()):
-            if b["success_rate"] is None or b["success_rate"] >= BELOW or not b["failed_phases"]:
-                continue
-            rows = [r for r in results if r["method"] == m and r["category"] == c]
-            png = out.parent / out.stem / f"{m.replace('/', '_').replace(' ', '')}_{c}.png"
-            key = _strip(_pick(rows), cfg, png)
-            print(f"{m} {c}: {key} -> {png}", flush=True)
-            lines += [f"**{m}, {c}** (SR {b['success_rate']:.2f}): {key}", "", f"![]({png.relative_to(out.parent)})", ""]
-    out.write_text("\n".join(lines))
+    for m, c, b in failing_cells(summary, BELOW):
+        rows = [r for r in results if r["method"] == m and r["category"] == c]
+        png = out.parent / out.stem / f"{m.replace('/', '_').replace(' ', '')}_{c}.png"
+        key = _strip(_pick(rows), cfg, png)
+        print(f"{m} {c}: {key} -> {png}", flush=True)
+        lines += [f"**{m}, {c}** (SR {b['success_rate']:.2f}): {key}", "", f"![]({png.relative_to(out.parent)})", ""]
+    atomic_write(out, "\n".join(lines))
     print(f"wrote {out}")
     return 0
 

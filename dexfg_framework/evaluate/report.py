@@ -205,14 +205,16 @@ def markdown_tables(summary: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+def failing_cells(summary: dict, below: float = 0.85) -> list[tuple[str, str, dict]]:
+    """(method, category, summary block) of every cell with SR under ``below`` and failures counted."""
+    return [(m, c, b) for m, e in summary["methods"].items() for c, b in sorted(e["categories"].items())
+            if b.get("success_rate") is not None and b["success_rate"] < below and b.get("failed_phases")]
+
+
 def failure_table(summary: dict, below: float = 0.85) -> str:
     """Where the SR protocol loses the grasps of every (method, category) under ``below``: failures
     per phase (squeeze, lift, hold, each shake), as a Markdown table ("" when none is under)."""
-    rows = []
-    for m, e in summary["methods"].items():
-        for c, b in sorted(e["categories"].items()):
-            if b.get("success_rate") is not None and b["success_rate"] < below and b.get("failed_phases"):
-                rows.append((m, c, b))
+    rows = failing_cells(summary, below)
     if not rows:
         return ""
     phases = [p for p in PHASES if any(p in b["failed_phases"] for *_, b in rows)]
