@@ -108,6 +108,12 @@ def epsilon_quality(wrenches) -> float:
         equations ``normal . x + offset <= 0`` inside); 0.0 when the origin is not strictly
         inside, when there are fewer than d + 1 points, or when the hull is flat (no joggling).
     """
+    return _hull_in_radius(wrenches)[0]
+
+
+def _hull_in_radius(wrenches) -> tuple[float, ConvexHull | None]:
+    """:func:`epsilon_quality` and the hull it measured (None where there is none), so that a
+    caller needing the hull's facets too (the L-infinity search) does not build it again."""
     w = _np(wrenches)
     if w.ndim != 2 or w.shape[1] < 2:
         raise DexfgError(f"epsilon_quality: wrenches must be (M, d) with d >= 2, got shape {w.shape}")
@@ -115,14 +121,14 @@ def epsilon_quality(wrenches) -> float:
         raise DexfgError("epsilon_quality: wrenches contain NaN or infinity")
     w = np.unique(w, axis=0)  # repeated edges (mu = 0) add nothing
     if len(w) < w.shape[1] + 1:
-        return 0.0
+        return 0.0, None
     try:
         hull = ConvexHull(w)
     except QhullError:  # flat or otherwise degenerate: no volume, no ball
-        return 0.0
+        return 0.0, None
     eps = float(-hull.equations[:, -1].max())
     tol = 1e-12 * float(np.abs(w).max())
-    return eps if eps > tol else 0.0
+    return (eps if eps > tol else 0.0), hull
 
 
 def grasp_epsilon(object_points, object_normals, hand_distance, centre, contact_distance: float = 0.002,
@@ -215,9 +221,20 @@ def epsilon_linf(wrenches: np.ndarray, directions: int = 2000, refine: int = 8, 
     conv({0} U edges), i.e. ``min over unit u of sum_k max(0, max_e u . w_ke)``. The minimum is
     searched (random directions and the L1 hull's facet normals, the best ``refine`` polished by
     SLSQP), so the value is an upper bound, tight to ~1e-4 on the tests' cases; 0 when the L1
-    quality is 0 (the origin is inside one set iff inside the other)."""
-    if len(wrenches) == 0 or epsilon_l1(wrenches) == 0.0:
-        return 0.0
+    quality is 0 (the origin is inside one set iff inside the other). On 70 grasps of the quick
+    benchmark polishing the best start alone found the same minimum (to 3e-13) as the best 8; on
+    random contacts around a sphere (many local minima) fewer than 8 starts were up to 3 % high."""
+    return graspit_epsilons(wrenches, directions, refine, seed)[1]
+
+
+def graspit_epsilons(wrenches: np.ndarray, directions: int = 2000, refine: int = 8,
+                     seed: int = 0) -> tuple[float, float]:
+    """(:func:`epsilon_l1`, :func:`epsilon_linf`) of (K, E, 6) contact wrenches, the L1 hull built once."""
+    if len(wrenches) == 0:
+        return 0.0, 0.0
+    l1, hull = _hull_in_radius(wrenches.reshape(-1, wrenches.shape[-1]))
+    if l1 == 0.0 or hull is None:
+        return 0.0, 0.0
     from scipy.optimize import minimize  # lazy: only this variant needs it
 
     K, E, d = wrenches.shape
@@ -227,13 +244,10 @@ def epsilon_linf(wrenches: np.ndarray, directions: int = 2000, refine: int = 8, 
         return float(np.maximum((wrenches @ u).max(1), 0.0).sum())
 
     rng = np.random.default_rng(seed)
-    cands = rng.normal(size=(directions, d))
-    try:
-        cands = np.concatenate([cands, ConvexHull(np.unique(W, axis=0)).equations[:, :d]])
-    except QhullError:
-        pass
+    cands = np.concatenate([rng.normal(size=(directions, d)), hull.equations[:, :d]])
     cands /= np.linalg.norm(cands, axis=1, keepdims=True)
-    scores = np.maximum(np.einsum("ked,nd->nke", wrenches, cands).max(2), 0.0).sum(1)
+    # one matrix product for every (edge, direction) pair: (K E, n) -> per contact max over edges
+    scores = np.maximum((W @ cands.T).reshape(K, E, -1).max(1), 0.0).sum(0)
     best = float(scores.min())
     owner = np.repeat(np.arange(K), E)
     # epigraph: minimise sum t_k with t_k >= u . w_ke, t_k >= 0, |u| = 1
@@ -250,7 +264,7 @@ def epsilon_linf(wrenches: np.ndarray, directions: int = 2000, refine: int = 8, 
                      constraints=cons, method="SLSQP", options={"ftol": 1e-12, "maxiter": 300})
         u = r.x[:d] / max(np.linalg.norm(r.x[:d]), 1e-12)
         best = min(best, h(u))
-    return max(best, 0.0)
+    return l1, max(best, 0.0)
 
 
 def q1_dexgraspnet(points, inward_normals, origin, mu: float = 1.0, n_edges: int = 8,
@@ -277,8 +291,10 @@ def max_radius(vertices, centre) -> float:
 
 @torch.no_grad()
 def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: ObjectMesh,
-                  settings: QualitySettings = QualitySettings()) -> dict:
-    """eps-quality of grasp (1, Ja) ``q`` at (1, 4, 4) ``wrist`` on ``obj`` and its number of contacts."""
+                  settings: QualitySettings = QualitySettings(), published: bool = True) -> dict:
+    """eps-quality of grasp (1, Ja) ``q`` at (1, 4, 4) ``wrist`` on ``obj`` and its number of contacts;
+    with ``published`` also GraspIt!'s L1 and L-infinity variants and DexGraspNet's Q1 (most of the
+    cost: a planner ranking by ``eps_quality`` alone leaves them out)."""
     P, N = obj.sample_surface(settings.points, seed=7)
     T = model.forward_kinematics(q.double(), wrist.double())
     per_link = model.signed_distance(T, torch.as_tensor(P, dtype=torch.float64, device=T.device)[None],
@@ -288,10 +304,12 @@ def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: O
     eps, n = grasp_epsilon(P, N, d, com, settings.contact_distance, settings.cluster, settings.mu,
                            settings.cone_edges)
     out = {"eps_quality": float(eps), "eps_contacts": int(n)}
+    if not published:
+        return out
     cp, cn = contact_clusters(P, N, d, settings.contact_distance, settings.cluster)
     w = unit_normal_force_wrenches(cp, -cn, com, settings.mu, settings.cone_edges,
                                    1.0 / max_radius(obj.mesh.vertices, com))
-    out["eps_graspit_l1"], out["eps_graspit_linf"] = epsilon_l1(w), epsilon_linf(w)
+    out["eps_graspit_l1"], out["eps_graspit_linf"] = graspit_epsilons(w)
     nearest = per_link.argmin(0)  # (L,) each link's nearest object sample
     touch = per_link[nearest, np.arange(per_link.shape[1])] < settings.q1_contact
     out["q1_dexgraspnet"] = q1_dexgraspnet(P[nearest[touch]], -N[nearest[touch]], com, settings.q1_mu,

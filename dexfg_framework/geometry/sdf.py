@@ -119,22 +119,24 @@ class SDFGrid:
     def __call__(self, p: Tensor) -> Tensor:
         """(..., 3) points in the grid's frame -> (...) signed distance (differentiable)."""
         vals, lo, cell = self._tensors(p.dtype, p.device)
+        p = p.contiguous()  # a transposed layout makes every step below (the norm most) many times slower
         R = torch.tensor(self.shape, device=p.device)
         u = (p - lo) / cell
         uc = torch.maximum(torch.minimum(u, (R - 1).to(p.dtype)), torch.zeros_like(u))
         outside = ((u - uc) * cell).norm(dim=-1)
-        i0 = uc.floor().long()
-        i0 = torch.minimum(i0, R - 2)
+        i0 = torch.minimum(uc.floor().long(), R - 2)
         f = uc - i0.to(p.dtype)
-        out = torch.zeros(p.shape[:-1], dtype=p.dtype, device=p.device)
-        for dx in (0, 1):
-            wx = f[..., 0] if dx else 1 - f[..., 0]
-            for dy in (0, 1):
-                wy = f[..., 1] if dy else 1 - f[..., 1]
-                for dz in (0, 1):
-                    wz = f[..., 2] if dz else 1 - f[..., 2]
-                    v = vals[i0[..., 0] + dx, i0[..., 1] + dy, i0[..., 2] + dz]
-                    out = out + wx * wy * wz * v
+        # the eight cell corners in one gather from the flat values, corner-major (8, M) so that the
+        # interpolation below broadcasts over the leading axis (fast) rather than a short last one
+        strides = torch.tensor([self.shape[1] * self.shape[2], self.shape[2], 1], device=p.device)
+        corner = torch.tensor([[dx, dy, dz] for dx in (0, 1) for dy in (0, 1) for dz in (0, 1)],
+                              device=p.device) @ strides  # (8,), x-major as the grid's order
+        base = (i0.reshape(-1, 3) * strides).sum(-1)  # (M,)
+        v = vals.reshape(-1)[corner[:, None] + base[None]]  # (8, M)
+        fx, fy, fz = f.reshape(-1, 3).T
+        vx = v[:4] + fx * (v[4:] - v[:4])  # (4, M): x interpolated, (dy, dz) corners left
+        vy = vx[:2] + fy * (vx[2:] - vx[:2])
+        out = (vy[0] + fz * (vy[1] - vy[0])).reshape(p.shape[:-1])
         return out + outside
 
 

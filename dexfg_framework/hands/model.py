@@ -352,7 +352,9 @@ class HandModel:
         T34 = T_world_link[:, :, :3, :].permute(0, 2, 1, 3)  # (B, 3, L, 4)
         pts = T34.reshape(B, 3, 4 * L) @ c["pts_block"]  # (B, 3, P)
         nrm = T34[..., :3].reshape(B, 3, 3 * L) @ c["nrm_block"]
-        return pts.transpose(1, 2), nrm.transpose(1, 2)
+        # contiguous: torch's point-wise kernels (norm over the last axis above all) are many times
+        # slower on the transposed layout, and every caller reduces over the last axis
+        return pts.transpose(1, 2).contiguous(), nrm.transpose(1, 2).contiguous()
 
     def _points_on_links(self, T_world_link: Tensor, link: Tensor, xyz: Tensor) -> Tensor:
         T = T_world_link[:, link]  # (B, K, 4, 4)

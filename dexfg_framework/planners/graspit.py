@@ -189,7 +189,7 @@ class GraspItPlanner(Planner):
 
     def plan(self, problem: PlanProblem, n_grasps: int, seed: int) -> list[PlannedGrasp]:
         q, W, E = self.sample(problem, n_grasps * self.anneal.chains_per_grasp, seed)
-        eps = [grasp_quality(problem.model, q[i:i + 1], W[i:i + 1], problem.target.obj)["eps_quality"]
+        eps = [grasp_quality(problem.model, q[i:i + 1], W[i:i + 1], problem.target.obj, published=False)["eps_quality"]
                for i in range(q.shape[0])]
         order = sorted(range(q.shape[0]), key=lambda i: (-eps[i], float(E[i])))[:n_grasps]
         return [PlannedGrasp(q[i:i + 1].clone(), W[i:i + 1].clone(), float(E[i]),

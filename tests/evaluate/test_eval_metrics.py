@@ -194,6 +194,22 @@ def test_graspit_linf_matches_the_explicit_minkowski_sum_with_friction():
     assert epsilon_linf(w) == pytest.approx(explicit, abs=1e-4)
 
 
+def test_both_graspit_variants_from_one_hull_equal_each_alone():
+    """graspit_epsilons (the L1 hull built once, the evaluation's path) gives what epsilon_l1 and
+    epsilon_linf give alone, and no start polished beyond the default finds a lower minimum here."""
+    from dexfg_framework.contact.quality import epsilon_l1, epsilon_linf, graspit_epsilons, unit_normal_force_wrenches
+
+    rng = np.random.default_rng(3)
+    p = rng.normal(size=(14, 3))
+    p /= np.linalg.norm(p, axis=1, keepdims=True)
+    w = unit_normal_force_wrenches(0.03 * p, -p, np.zeros(3), mu=0.5, n_edges=8, torque_scale=1 / 0.03)
+    l1, linf = graspit_epsilons(w)
+    assert l1 == epsilon_l1(w) > 0
+    assert linf == epsilon_linf(w)
+    assert linf == pytest.approx(epsilon_linf(w, refine=32), abs=1e-6)
+    assert linf > l1  # each contact's force bounded alone: the larger set
+
+
 def test_unit_normal_force_edges_and_graspit_torque_length():
     from dexfg_framework.contact.quality import max_radius, unit_normal_force_wrenches
 
