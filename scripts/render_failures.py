@@ -26,7 +26,7 @@ import numpy as np  # noqa: E402
 from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_grasp  # noqa: E402
 from dexfg_framework.evaluate.protocol import PHASES, simulate_success  # noqa: E402
 from dexfg_framework.atomic import atomic_write  # noqa: E402
-from dexfg_framework.evaluate.report import (EVAL_FILE, _cached_results, failing_cells,  # noqa: E402
+from dexfg_framework.evaluate.report import (EVAL_FILE, stored_results, failing_cells,  # noqa: E402
                                              failure_table, method_label, summarise)
 from dexfg_framework.synth.dataset import GraspDataset  # noqa: E402
 
@@ -64,7 +64,7 @@ def _results(folders: list[str], cfg: EvalConfig) -> list[dict]:
     out = []
     for folder in folders:
         ds = GraspDataset.open(folder)
-        cached = _cached_results(Path(folder) / EVAL_FILE, cfg.hash())
+        cached = stored_results(Path(folder) / EVAL_FILE, cfg.hash())
         label = method_label(ds.manifest)
         for record in ds.records():
             if record["key"] in cached:

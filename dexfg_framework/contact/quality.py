@@ -230,11 +230,17 @@ def epsilon_linf(wrenches: np.ndarray, directions: int = 2000, refine: int = 8, 
 def graspit_epsilons(wrenches: np.ndarray, directions: int = 2000, refine: int = 8,
                      seed: int = 0) -> tuple[float, float]:
     """(:func:`epsilon_l1`, :func:`epsilon_linf`) of (K, E, 6) contact wrenches, the L1 hull built once."""
+    return _graspit_epsilons(wrenches, directions, refine, seed)[:2]
+
+
+def _graspit_epsilons(wrenches: np.ndarray, directions: int = 2000, refine: int = 8,
+                      seed: int = 0) -> tuple[float, float, ConvexHull | None]:
+    """:func:`graspit_epsilons` and the L1 hull (None where the wrenches span none)."""
     if len(wrenches) == 0:
-        return 0.0, 0.0
+        return 0.0, 0.0, None
     l1, hull = _hull_in_radius(wrenches.reshape(-1, wrenches.shape[-1]))
     if l1 == 0.0 or hull is None:
-        return 0.0, 0.0
+        return 0.0, 0.0, hull
     from scipy.optimize import minimize  # lazy: only this variant needs it
 
     K, E, d = wrenches.shape
@@ -264,7 +270,7 @@ def graspit_epsilons(wrenches: np.ndarray, directions: int = 2000, refine: int =
                      constraints=cons, method="SLSQP", options={"ftol": 1e-12, "maxiter": 300})
         u = r.x[:d] / max(np.linalg.norm(r.x[:d]), 1e-12)
         best = min(best, h(u))
-    return l1, max(best, 0.0)
+    return l1, max(best, 0.0), hull
 
 
 def q1_dexgraspnet(points, inward_normals, origin, mu: float = 1.0, n_edges: int = 8,
@@ -301,17 +307,32 @@ def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: O
                                      per_link=True)[0].cpu().numpy()  # (N, L)
     d = per_link.min(1)
     com = np.asarray(obj.mesh.center_mass)
-    eps, n = grasp_epsilon(P, N, d, com, settings.contact_distance, settings.cluster, settings.mu,
-                           settings.cone_edges)
-    out = {"eps_quality": float(eps), "eps_contacts": int(n)}
     if not published:
-        return out
+        eps, n = grasp_epsilon(P, N, d, com, settings.contact_distance, settings.cluster, settings.mu,
+                               settings.cone_edges)
+        return {"eps_quality": float(eps), "eps_contacts": int(n)}
     cp, cn = contact_clusters(P, N, d, settings.contact_distance, settings.cluster)
-    w = unit_normal_force_wrenches(cp, -cn, com, settings.mu, settings.cone_edges,
-                                   1.0 / max_radius(obj.mesh.vertices, com))
-    out["eps_graspit_l1"], out["eps_graspit_linf"] = graspit_epsilons(w)
+    radius = max_radius(obj.mesh.vertices, com)
+    w = unit_normal_force_wrenches(cp, -cn, com, settings.mu, settings.cone_edges, 1.0 / radius)
+    out: dict = {"eps_contacts": int(len(cp))}
+    out["eps_graspit_l1"], out["eps_graspit_linf"], hull = _graspit_epsilons(w)
+    # DexFG's own eps (grasp_epsilon: unit edges, torque over half the samples' diagonal) is a
+    # per-axis scaling D of these wrenches, so its hull is D times this one: read off its facets
+    torque_length = 0.5 * float(np.linalg.norm(P.max(0) - P.min(0)))
+    unit = 1.0 / np.sqrt(1.0 + settings.mu ** 2)
+    D = np.r_[[unit] * 3, [unit * radius / torque_length] * 3]
+    out["eps_quality"] = _scaled_in_radius(hull, D) if hull is not None else 0.0
     nearest = per_link.argmin(0)  # (L,) each link's nearest object sample
     touch = per_link[nearest, np.arange(per_link.shape[1])] < settings.q1_contact
     out["q1_dexgraspnet"] = q1_dexgraspnet(P[nearest[touch]], -N[nearest[touch]], com, settings.q1_mu,
                                            settings.cone_edges, settings.q1_lambda_torque)
     return out
+
+
+def _scaled_in_radius(hull: ConvexHull, D: np.ndarray) -> float:
+    """:func:`epsilon_quality` of the hull's points scaled per axis by (d,) ``D`` > 0, from its facets:
+    the facet ``n . x + b <= 0`` becomes ``(n / D) . x' + b <= 0``, at distance ``-b / |n / D|``."""
+    eqs = hull.equations
+    eps = float((-eqs[:, -1] / np.linalg.norm(eqs[:, :-1] / D, axis=1)).min())
+    tol = 1e-12 * float(np.abs(hull.points * D).max())
+    return eps if eps > tol else 0.0

@@ -58,8 +58,9 @@ def method_label(manifest: dict) -> str:
     return label
 
 
-def _cached_results(path: Path, config_hash: str) -> dict[str, dict]:
-    """The results in an evaluation cache made with ``config_hash`` (cut or foreign lines skipped)."""
+def stored_results(path: Path, config_hash: str) -> dict[str, dict]:
+    """key -> result: the results in a dataset's evaluation file (``EVAL_FILE``) made with
+    ``config_hash`` (an :class:`EvalConfig`'s hash); cut or foreign lines are skipped. Only reads."""
     cached: dict[str, dict] = {}
     if not path.is_file():
         return cached
@@ -89,7 +90,7 @@ def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | No
         for item in folders:
             ds = item if isinstance(item, GraspDataset) else GraspDataset.open(item)
             locks.append(WriterLock(ds.folder, EVAL_LOCK_FILE).acquire())
-            cached = _cached_results(ds.folder / EVAL_FILE, h)
+            cached = stored_results(ds.folder / EVAL_FILE, h)
             sets.append((ds.folder, method_label(ds.manifest), list(ds.records()), cached))
         todo = []
         for k, (folder, _, records, cached) in enumerate(sets):

@@ -210,6 +210,25 @@ def test_both_graspit_variants_from_one_hull_equal_each_alone():
     assert linf > l1  # each contact's force bounded alone: the larger set
 
 
+def test_own_eps_read_off_the_graspit_hull_equals_its_own_hull():
+    """DexFG's own eps is computed from GraspIt!'s L1 hull scaled per axis (the evaluation builds one
+    hull, not two): the same value as the hull of the scaled wrenches, and as grasp_epsilon."""
+    from dexfg_framework.contact.quality import (_hull_in_radius, _scaled_in_radius, contact_wrenches,
+                                                 epsilon_quality, unit_normal_force_wrenches)
+
+    rng = np.random.default_rng(5)
+    p = rng.normal(size=(9, 3))
+    p /= np.linalg.norm(p, axis=1, keepdims=True)
+    centre, mu, radius, length = np.array([0.002, -0.001, 0.0]), 0.5, 0.04, 0.03
+    w = unit_normal_force_wrenches(0.03 * p, -p, centre, mu, 8, 1 / radius).reshape(-1, 6)
+    _, hull = _hull_in_radius(w)
+    D = np.r_[[1 / np.sqrt(1 + mu ** 2)] * 3, [radius / (np.sqrt(1 + mu ** 2) * length)] * 3]
+    own = epsilon_quality(contact_wrenches(0.03 * p, -p, centre, mu, 8, torque_length=length))
+    assert own > 0
+    assert _scaled_in_radius(hull, D) == pytest.approx(own, rel=1e-9)
+    assert _scaled_in_radius(hull, D) == pytest.approx(epsilon_quality(w * D), rel=1e-9)
+
+
 def test_unit_normal_force_edges_and_graspit_torque_length():
     from dexfg_framework.contact.quality import max_radius, unit_normal_force_wrenches
 
