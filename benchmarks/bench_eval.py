@@ -19,6 +19,7 @@ from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_g
 from dexfg_framework.evaluate.penetration import hand_object_penetration, self_penetration
 from dexfg_framework.evaluate.protocol import object_displacement, simulate_success
 from dexfg_framework.synth.pipeline import Synthesizer, config_with
+from dexfg_framework.versions import environment_line
 
 
 def main() -> None:
@@ -65,7 +66,7 @@ def main() -> None:
         t["all (GraspEvaluator.evaluate)"] = time.perf_counter() - t0
         rows.append(t)
         print(r["key"], " ".join(f"{k} {v:.3f}s" for k, v in t.items()), flush=True)
-    print(f"\n{args.hand} on {args.category}: {len(rows)} grasps, 1 thread; median seconds per grasp")
+    print(f"\n{args.hand} on {args.category}: {len(rows)} grasps; {environment_line()}; median seconds per grasp")
     for k in rows[0]:
         print(f"  {k:32s} {statistics.median(x[k] for x in rows):.3f}")
 

@@ -54,6 +54,22 @@ none 0.65 / 0.78 / 1.75 / 3.43 / 0.44 / 0.79; -L_C 0.60 / 0.72 / 2.21 / 4.22 / 0
 """
 
 
+def _setup_job(job):
+    """The expensive per-object setup every row shares: the instance's shape code (inferred, cached on
+    disk), so that two rows do not infer the same code at once in two workers."""
+    category, instance = job
+    import torch
+
+    torch.set_num_threads(1)
+    from dexfg_framework.registry import get_registry
+    from dexfg_framework.shape.correspond import Correspondence
+
+    t0 = time.perf_counter()
+    cat = get_registry().category(category)
+    Correspondence.for_category(cat).code(cat.instance(instance))
+    return category, instance, time.perf_counter() - t0
+
+
 def _synth_job(job):
     row, category, out, instances, grasps = job
     import torch
@@ -101,10 +117,19 @@ def main(argv=None) -> int:
     out = Path(args.out)
     jobs = [(r, c, str(out / r / c), args.instances, args.grasps) for r in args.rows for c in args.categories]
     t0 = time.perf_counter()
+    t_setup = 0.0
     if not args.evaluate_only:
         import multiprocessing as mp
 
+        from dexfg_framework.registry import get_registry
+
+        registry = get_registry()
+        objects = [(c, i) for c in args.categories for i in list(registry.category(c).spec.split.test)[:args.instances]]
         with mp.get_context("spawn").Pool(args.workers) as pool:
+            for cat, inst, sec in pool.imap_unordered(_setup_job, objects):
+                print(f"setup {cat:12s} {str(inst):>4s} shape code {sec:6.1f} s  (elapsed {time.perf_counter() - t0:.0f} s)",
+                      flush=True)
+            t_setup = time.perf_counter() - t0
             for row, cat, n, sec in pool.imap_unordered(_synth_job, jobs):
                 print(f"synth {row:22s} {cat:12s} {n} grasps {sec:7.1f} s  (elapsed {time.perf_counter() - t0:.0f} s)",
                       flush=True)
@@ -120,7 +145,8 @@ def main(argv=None) -> int:
     summary = summarise(results)
     summary["eval_config"] = cfg.as_dict()
     summary["setup"] = {"rows": args.rows, "categories": args.categories, "instances_per_category": args.instances,
-                        "grasps_per_instance": args.grasps, "synthesis_seconds": round(t_synth, 1),
+                        "grasps_per_instance": args.grasps, "setup_seconds": round(t_setup, 1),
+                        "synthesis_seconds": round(t_synth - t_setup, 1),
                         "total_seconds": round(time.perf_counter() - t0, 1)}
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
     print(markdown_tables(summary))
@@ -132,10 +158,13 @@ def main(argv=None) -> int:
                          f" | {len(rm)} |")
         masses = ("each category's mass from its category.yaml" if cfg.masses == "category"
                   else "solid, 1000 kg/m³ x volume")
+        made = ("tables from the datasets and evaluations made before (cached), " if args.evaluate_only else
+                f"setup (shape codes of the test instances) {t_setup / 60:.1f} min, "
+                f"synthesis {(t_synth - t_setup) / 60:.1f} min, ")
         setup = (f"Setup: the held-out test instances of each category, {args.grasps} grasps per object and method "
                  f"(what each row holds is below). Command: `{command}` "
                  f"(`--rows`, `--instances`, `--quick` for a smaller run); this run: "
-                 f"{'tables from the datasets and evaluations made before (cached), ' if args.evaluate_only else f'synthesis {t_synth / 60:.1f} min, '}"
+                 f"{made}"
                  f"{os.cpu_count()} CPU cores, {(time.perf_counter() - t0) / 60:.1f} min"
                  f"{' (--quick: one test instance per category)' if args.quick else ''}. Object masses: {masses}.\n\n" + "\n".join(lines) + f"\n\n{PAPER}\n")
         write_report(summary, results, args.report, cfg, "DexFG paper benchmark (simulation)", setup)
