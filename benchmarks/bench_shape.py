@@ -23,6 +23,7 @@ from dexfg_framework.shape.infer import infer_code_for_mesh
 from dexfg_framework.shape.model import ShapeModel
 from dexfg_framework.shape.register import register
 from dexfg_framework.shape.train import shape_losses, train_config_for, training_data, warp_prior_targets
+from dexfg_framework.versions import environment_line
 
 
 def _median(f, runs: int) -> float:
@@ -44,7 +45,7 @@ def main() -> None:
     reg = get_registry(load_entrypoints=False)
     cat = reg.category(args.category)
     cfg = train_config_for(cat)
-    print(f"category {cat.name}; torch {torch.__version__}, {torch.get_num_threads()} threads, {args.device}")
+    print(f"category {cat.name}; {args.device}; {environment_line()}")
 
     # one training step of the shipped configuration
     objs, scale, pts, sdf = training_data(cat, cfg)

@@ -24,9 +24,26 @@ def versions_line(names: tuple[str, ...] = KEY_PACKAGES) -> str:
     return ", ".join(f"{k} {v}" for k, v in package_versions(names).items())
 
 
+def cpu_line() -> str:
+    """The CPU model and clock as Linux reports them (``/proc/cpuinfo``), e.g. ``AMD EPYC at 2246 MHz``;
+    figures from two machines (or two hosts of one VM) differ by this much, so it goes beside them."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            info = {k.strip(): v.strip() for k, v in (line.split(":", 1) for line in f if ":" in line)}
+    except OSError:
+        import platform  # lazy: only where /proc/cpuinfo is missing (not Linux)
+
+        return platform.processor() or "unknown CPU"
+    model = info.get("model name", "unknown CPU")
+    try:
+        return f"{model} at {float(info['cpu MHz']):.0f} MHz"
+    except (KeyError, ValueError):
+        return model
+
+
 def environment_line() -> str:
-    """The versions line plus torch's thread count: what every benchmark prints beside its figures."""
+    """The versions line plus the CPU and torch's thread count: what every benchmark prints beside its figures."""
     import torch  # here, not at the top: `dexfg --version` prints the versions without importing torch
 
-    return (f"{versions_line()}; {torch.get_num_threads()} torch threads; "
+    return (f"{versions_line()}; {cpu_line()}, {os.cpu_count()} cores; {torch.get_num_threads()} torch threads; "
             f"OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY', 'unset')}")
