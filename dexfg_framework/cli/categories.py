@@ -42,6 +42,7 @@ def _summary(cat) -> dict:
         "description": cat.spec.description,
         "instances": cat.n_instances,
         "test_instances": len(cat.test_indices),
+        "extra_instances": len(cat.extra_indices),
         "keypoints": list(cat.spec.keypoints),
         "regions": list(cat.spec.regions),
         "demos": [str(p.relative_to(cat.folder)) if p.is_relative_to(cat.folder) else str(p) for p in cat.demo_paths()],
@@ -98,7 +99,9 @@ def cmd_show(args) -> int:
         return 0
     print(f"{cat.name}: {cat.spec.description}")
     print(f"  source: {cat.source}  folder: {cat.folder}")
-    print(f"  {cat.n_instances} instances ({info['generator'] or 'mesh files'}); test: {cat.test_indices}")
+    extra = (f"; {len(cat.extra_indices)} more for grasp datasets ({cat.instance_name(cat.extra_indices[0])} on)"
+             if cat.extra_indices else "")
+    print(f"  {cat.n_instances} instances ({info['generator'] or 'mesh files'}); test: {cat.test_indices}{extra}")
     f = cat.spec.canonical_frame
     print(f"  canonical frame: origin at {f.origin}, up {f.up}, functional {f.functional}; "
           f"symmetry axis {cat.spec.symmetry_axis}")

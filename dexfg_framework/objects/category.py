@@ -42,7 +42,16 @@ class Category:
 
     @property
     def n_instances(self) -> int:
+        """The category's own instances (generated, then mesh files) and those ``extends:`` packages
+        add: the instances of its splits and its shape model; not its :attr:`extra_indices`."""
         return (self.spec.generator.count if self.spec.generator else 0) + len(self.spec.meshes) + len(self.added)
+
+    @property
+    def extra_indices(self) -> list[int]:
+        """The generator's ``extra`` instances, indexed after every other: for grasp datasets only
+        (a training instance of a dataset, never held out, not in the shape model)."""
+        extra = self.spec.generator.extra if self.spec.generator else 0
+        return list(range(self.n_instances, self.n_instances + extra))
 
     @property
     def test_indices(self) -> list[int]:
@@ -57,17 +66,28 @@ class Category:
         test = set(self.test_indices)
         return [i for i in range(self.n_instances) if i not in test]
 
-    def instance_name(self, index: int) -> str:
+    def _generator_index(self, index: int) -> int | None:
+        """The generator's instance number of ``index`` (an extra one's goes on from ``count``), or None."""
         n_gen = self.spec.generator.count if self.spec.generator else 0
         if index < n_gen:
-            return f"{self.name}_{index:03d}"
+            return index
+        if index >= self.n_instances:
+            return n_gen + index - self.n_instances
+        return None
+
+    def instance_name(self, index: int) -> str:
+        n_gen = self.spec.generator.count if self.spec.generator else 0
+        k = self._generator_index(index)
+        if k is not None:
+            return f"{self.name}_{k:03d}"
         if index < n_gen + len(self.spec.meshes):
             return self.spec.meshes[index - n_gen].name
         return self.added[index - n_gen - len(self.spec.meshes)][1].name
 
     @property
     def instance_names(self) -> list[str]:
-        return [self.instance_name(i) for i in range(self.n_instances)]
+        """The names of every instance, the :attr:`extra_indices` last."""
+        return [self.instance_name(i) for i in range(self.n_instances)] + [self.instance_name(i) for i in self.extra_indices]
 
     def demo_paths(self) -> list[Path]:
         return [self.folder / d for d in self.spec.demos] + list(self.added_demos)
@@ -80,8 +100,9 @@ class Category:
         """An instance index from an index or a name (``mug_003`` or ``3``)."""
         if isinstance(instance, int) or (isinstance(instance, str) and instance.isdigit()):
             i = int(instance)
-            if not 0 <= i < self.n_instances:
-                raise SpecError(f"category {self.name!r}: instance {i} out of range (0..{self.n_instances - 1})")
+            n = self.n_instances + len(self.extra_indices)
+            if not 0 <= i < n:
+                raise SpecError(f"category {self.name!r}: instance {i} out of range (0..{n - 1})")
             return i
         names = self.instance_names
         if instance not in names:
@@ -104,7 +125,7 @@ class Category:
         category's own, or an ``extends:`` package's), its spec and its index in that file's
         ``meshes``. A generated instance has none (ValueError)."""
         n_gen = self.spec.generator.count if self.spec.generator else 0
-        if i < n_gen:
+        if self._generator_index(i) is not None:
             raise ValueError(f"instance {i} of {self.name!r} is generated, not a mesh instance")
         if i < n_gen + len(self.spec.meshes):
             return self.folder, self.spec.meshes[i - n_gen], i - n_gen
@@ -113,9 +134,9 @@ class Category:
 
     def _build(self, i: int) -> ObjectMesh:
         g = self.spec.generator
-        n_gen = g.count if g else 0
-        if g is not None and self.generator is not None and i < n_gen:
-            obj = self.generator.generate(i, g.seed, g.overrides)
+        k = self._generator_index(i)
+        if g is not None and self.generator is not None and k is not None:
+            obj = self.generator.generate(k, g.seed, g.overrides)
             return ObjectMesh(self.instance_name(i), obj.mesh, self.name, i,
                               {k: np.asarray(v, dtype=float) for k, v in obj.keypoints.items()},
                               obj.regions, obj.params)

@@ -147,4 +147,10 @@ def to_trimesh(m: Manifold) -> trimesh.Trimesh:
     verts = np.asarray(mesh.vert_properties, dtype=np.float64)[:, :3]
     faces = np.asarray(mesh.tri_verts, dtype=np.int64)
     out = trimesh.Trimesh(verts, faces, process=True)
+    if not out.is_watertight:
+        # trimesh's vertex merge can pinch a sliver thinner than its tolerance into zero-volume sheets
+        # (scissors instance 33); Manifold's own mesh is watertight, so take it as it is
+        exact = trimesh.Trimesh(verts, faces, process=False)
+        if exact.is_watertight:
+            return exact
     return out

@@ -24,7 +24,7 @@ def check_category(folder: Path | str, reg: Registry) -> list[str]:
     cat, problems = check_category_folder(folder, reg.generators())
     if cat is None:
         return problems
-    indices = range(cat.n_instances) if not isinstance(cat, CategoryExtension) else None
+    indices = [*range(cat.n_instances), *cat.extra_indices] if not isinstance(cat, CategoryExtension) else None
     demos = None
     if isinstance(cat, CategoryExtension):  # checked as part of the category it extends
         try:
@@ -36,7 +36,7 @@ def check_category(folder: Path | str, reg: Registry) -> list[str]:
         cat, problems = extended(base, cat)
         if problems:
             return problems
-        indices = range(cat.n_instances - n_added, cat.n_instances)
+        indices = list(range(cat.n_instances - n_added, cat.n_instances))
         demos = cat.demo_paths()[len(cat.demo_paths()) - n_demos:]
     assert indices is not None
     for i in indices:
@@ -49,7 +49,7 @@ def check_category(folder: Path | str, reg: Registry) -> list[str]:
             problems.append(f"{folder}: instance {obj.name}: mesh is not watertight")
         problems += _region_problems(cat, i, obj, folder)
         names = cat.spec.keypoints
-        if i < cat.n_instances - len(cat.added):  # the category's own: every keypoint
+        if not cat.n_instances - len(cat.added) <= i < cat.n_instances:  # the category's own: every keypoint
             missing = [k for k in names if k not in obj.keypoints]
             if missing:
                 problems.append(f"{folder}: instance {obj.name}: keypoints {missing} missing")

@@ -38,6 +38,9 @@ class GeneratorRef(StrictModel):
     name: str
     seed: int = 0
     count: int = Field(20, ge=2, le=10_000)
+    extra: int = Field(0, ge=0, le=10_000, description="more generated instances for grasp datasets (names go on "
+                       "from count: mug_020, ...): training split, never held out, not in the shape model's "
+                       "training set (their codes are inferred)")
     overrides: dict[str, float] = {}
 
 

@@ -338,6 +338,10 @@ class GraspDataset:
                 if old.get(key) != manifest.get(key):
                     raise DexfgError(f"{path}: {key} is {old.get(key)!r}, this run has {manifest.get(key)!r}; "
                                      "use another --out folder (or the same settings to resume)")
+            more = [n for n in manifest.get("instances", []) if n not in old.get("instances", [])]
+            if more:  # the same run on more instances (a longer list, a category with more extra instances)
+                old = {**old, "instances": list(old.get("instances", [])) + more}
+                atomic_write(path, json.dumps(old, indent=2, sort_keys=True))
             return cls(folder, old, lock, on_problem)
         if any(p.name != LOCK_FILE for p in folder.iterdir()):
             raise DexfgError(f"{folder} exists and is not a DexFG dataset (no {MANIFEST}); choose an empty folder")

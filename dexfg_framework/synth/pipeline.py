@@ -394,9 +394,10 @@ def synthesize(hand: str, category: str, out: str | Path, instances: list | None
 def instance_list(category: Category, instances: list[str] | None, objects: int | None,
                   split: str | None = None) -> list[int] | None:
     """Instances from ``--instances`` names/indices or the first ``--objects`` N, of the category's
-    ``split`` (``train``: its training instances, ``test``: the held-out ones; None: all)."""
-    pool = {"train": category.train_indices, "test": category.test_indices}.get(split or "",
-                                                                             list(range(category.n_instances)))
+    ``split`` (``train``: its training instances and the generator's extra ones, ``test``: the
+    held-out ones; None: every instance but the extra ones, which are named or taken by ``train``)."""
+    pool = {"train": category.train_indices + category.extra_indices,
+            "test": category.test_indices}.get(split or "", list(range(category.n_instances)))
     if split not in (None, "train", "test"):
         raise DexfgError(f"--split {split!r}: choose train or test")
     if instances:

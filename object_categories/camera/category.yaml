@@ -9,7 +9,7 @@ canonical_frame:
   up: [0, 0, 1]
   functional: [0, 1, 0]
 symmetry_axis: null
-generator: {name: camera, seed: 0, count: 20}
+generator: {name: camera, seed: 0, count: 20, extra: 20}
 split:
   test: [16, 17, 18, 19]
 keypoints: [shutter_top, lens_front_center, grip_front, base_center, top_left_corner]

@@ -9,7 +9,7 @@ canonical_frame:
   up: [0, 0, 1]
   functional: [1, 0, 0]
 symmetry_axis: null
-generator: {name: flashlight, seed: 0, count: 20}
+generator: {name: flashlight, seed: 0, count: 20, extra: 20}
 split:
   test: [16, 17, 18, 19]
 keypoints: [lens_center, tail_center, switch_top, head_rim_top, head_rim_bottom, barrel_mid_bottom]

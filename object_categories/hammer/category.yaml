@@ -9,7 +9,7 @@ canonical_frame:
   up: [0, 0, 1]
   functional: [1, 0, 0]
 symmetry_axis: null
-generator: {name: hammer, seed: 0, count: 20}
+generator: {name: hammer, seed: 0, count: 20, extra: 20}
 split:
   test: [16, 17, 18, 19]
 keypoints: [butt_center, grip_top, handle_neck, face_center, head_top, claw_tip]

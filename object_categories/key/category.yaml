@@ -9,7 +9,7 @@ canonical_frame:
   up: [0, 0, 1]
   functional: [1, 0, 0]
 symmetry_axis: null
-generator: {name: key, seed: 0, count: 20}
+generator: {name: key, seed: 0, count: 20, extra: 20}
 split:
   test: [16, 17, 18, 19]
 keypoints: [blade_tip, shoulder_top, bow_end, hole_edge, bow_top_face_center]

@@ -9,7 +9,7 @@ canonical_frame:
   up: [0, 0, 1]
   functional: [1, 0, 0]
 symmetry_axis: null
-generator: {name: mug, seed: 0, count: 20}
+generator: {name: mug, seed: 0, count: 20, extra: 20}
 split:
   test: [16, 17, 18, 19]
 keypoints: [base_center, rim_front, rim_back, rim_left, rim_right, handle_outer, handle_upper, handle_lower]

@@ -10,7 +10,7 @@ canonical_frame:
   up: [0, 0, 1]
   functional: [1, 0, 0]
 symmetry_axis: null
-generator: {name: pen, seed: 0, count: 20}
+generator: {name: pen, seed: 0, count: 20, extra: 20}
 split:
   test: [16, 17, 18, 19]
 keypoints: [tip, cap_end_center, clip_top, clip_base, grip_top, grip_bottom]

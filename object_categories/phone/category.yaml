@@ -9,7 +9,7 @@ canonical_frame:
   up: [0, 0, 1]
   functional: [0, 1, 0]
 symmetry_axis: null
-generator: {name: phone, seed: 0, count: 20}
+generator: {name: phone, seed: 0, count: 20, extra: 20}
 split:
   test: [16, 17, 18, 19]
 keypoints: [screen_center, back_center, top_edge_center, bottom_edge_center, power_button, camera_bump]

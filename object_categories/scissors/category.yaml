@@ -9,7 +9,7 @@ canonical_frame:
   up: [0, 0, 1]
   functional: [1, 0, 0]
 symmetry_axis: null
-generator: {name: scissors, seed: 0, count: 20}
+generator: {name: scissors, seed: 0, count: 20, extra: 20}
 split:
   test: [16, 17, 18, 19]
 keypoints: [blade_tip, pivot_top, thumb_ring_inner, thumb_ring_outer, finger_ring_inner, finger_ring_back]

@@ -9,7 +9,7 @@ canonical_frame:
   up: [0, 0, 1]
   functional: [1, 0, 0]
 symmetry_axis: null
-generator: {name: spray_bottle, seed: 0, count: 20}
+generator: {name: spray_bottle, seed: 0, count: 20, extra: 20}
 split:
   test: [16, 17, 18, 19]
 keypoints: [nozzle_tip, trigger_tip, trigger_top, head_top, base_center, neck_back, body_front]

@@ -38,7 +38,7 @@ def test_the_ten_simulation_categories_are_built_in(registry):
 def test_every_instance_is_watertight_plausible_and_its_keypoints_lie_on_it(registry, name):
     cat = registry.category(name)
     extents = []
-    for i in range(cat.n_instances):
+    for i in [*range(cat.n_instances), *cat.extra_indices]:  # the dataset-only extra ones too
         obj = cat.instance(i)
         m = obj.mesh
         assert m.is_watertight and m.body_count == 1, obj.name
@@ -53,6 +53,28 @@ def test_every_instance_is_watertight_plausible_and_its_keypoints_lie_on_it(regi
         extents.append(m.extents)
     # shapes vary across the category: the bounding boxes are not all alike
     assert np.std(np.array(extents), axis=0).max() > 0.002
+
+
+def test_extra_instances_are_generated_for_datasets_but_neither_held_out_nor_in_the_shape_model(registry):
+    from dexfg_framework.shape.model import category_shape_model, training_indices
+    from dexfg_framework.synth.pipeline import instance_list
+
+    cat = registry.category("mug")
+    n, extra = cat.n_instances, cat.extra_indices
+    assert n == 20 and extra == list(range(20, 40))
+    assert [cat.instance_name(i) for i in extra[:2]] == ["mug_020", "mug_021"]
+    assert cat.index_of("mug_025") == 25 and cat.index_of(25) == 25 and cat.instance_names[25] == "mug_025"
+    g = cat.spec.generator
+    made = cat.generator.generate(25, g.seed, g.overrides).mesh
+    assert np.array_equal(cat.instance(25).mesh.vertices, made.vertices)  # the generator's own instance 25
+    assert not set(extra) & set(cat.train_indices + cat.test_indices)
+    assert not set(extra) & set(training_indices(cat))
+    assert "mug_025" not in category_shape_model(cat).instances
+    assert instance_list(cat, None, None, "train") == cat.train_indices + extra  # a dataset's training split
+    assert not set(extra) & set(instance_list(cat, None, None, "test"))
+    assert instance_list(cat, None, 100) == list(range(n))  # no split: the category's own only
+    with pytest.raises(SpecError, match="out of range"):
+        cat.index_of(40)
 
 
 def test_instances_are_deterministic(registry):

@@ -207,7 +207,8 @@ def test_split_selects_the_training_or_the_held_out_instances(tmp_path):
 
     cat = get_registry(load_entrypoints=False).category("mug")
     train = instance_list(cat, None, None, "train")
-    assert train == cat.train_indices and not set(train) & set(cat.test_indices) and len(train) == 16
+    assert train == cat.train_indices + cat.extra_indices and not set(train) & set(cat.test_indices)
+    assert len(train) == 36  # 16 of the shape model's and the 20 extra ones
     assert instance_list(cat, None, None, "test") == cat.test_indices
     assert instance_list(cat, None, 3, "test") == cat.test_indices[:3]
     assert instance_list(cat, None, None) is None  # every instance
@@ -216,3 +217,16 @@ def test_split_selects_the_training_or_the_held_out_instances(tmp_path):
     out = tmp_path / "out"
     r = run_dexfg(["synth", *TINY, "--split", "train", "--instances", "mug_017", "--out", str(out)])
     assert r.returncode == 2 and "not in the train split" in r.stderr and not out.exists()
+
+
+def test_a_resumed_run_on_more_instances_lists_them_in_the_manifest(made, tmp_path):
+    ds_dir = tmp_path / "more"
+    shutil.copytree(made, ds_dir)
+    manifest = read_manifest(ds_dir)
+    before = list(manifest["instances"])
+    with GraspDataset.create_or_resume(ds_dir, {**manifest, "instances": before + ["mug_020"]}, {}) as ds:
+        assert ds.manifest["instances"] == before + ["mug_020"]
+    assert read_manifest(ds_dir)["instances"] == before + ["mug_020"]
+    with GraspDataset.create_or_resume(ds_dir, {**manifest, "instances": before[:1]}, {}):  # fewer: kept
+        pass
+    assert read_manifest(ds_dir)["instances"] == before + ["mug_020"]
