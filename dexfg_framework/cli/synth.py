@@ -27,6 +27,8 @@ def add_parser(sub) -> None:
     s.add_argument("--init", choices=["mapping", "mean", "direct", "fingertip"], default=None)
     s.add_argument("--off", nargs="+", default=(), metavar="TERM",
                    help="loss terms (L_C, L_A, L_G, L_IP, L_SP) or weights set to 0 (ablations)")
+    s.add_argument("--weight", nargs="+", default=(), metavar="NAME=VALUE",
+                   help="loss weights by name (LossWeights), e.g. coverage=30 (each region covered by its segment)")
     s.add_argument("--no-refine", action="store_true", help="skip the MuJoCo refinement")
     s.add_argument("--refine-mode", choices=["reset", "approach"], default=None,
                    help="reset: the grasp placed and resolved by MuJoCo (default); approach: backed off, moved in, closed")
@@ -83,7 +85,7 @@ def cmd_synth(args) -> int:
 
     cfg = config_with(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
                       seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
-                      refine_mode=args.refine_mode)
+                      refine_mode=args.refine_mode, weights=weight_arguments(args.weight))
     # --out first: a file, an uncreatable path, another run's dataset or a second writer is refused
     # before the registry, the hand and the category are loaded
     device = resolve_device(args.device)
@@ -168,3 +170,19 @@ def cmd_import(args) -> int:
     ds = import_dataset(args.source, args.format, args.hand, args.category, args.out)
     print(f"{args.source} -> {args.out}: {len(ds)} grasps of {args.hand} on {args.category} from {args.format}")
     return 0
+
+
+def weight_arguments(items) -> dict[str, float]:
+    """``--weight NAME=VALUE ...`` as {name: value} (the names and values are checked by config_with)."""
+    from dexfg_framework.errors import DexfgError
+
+    out: dict[str, float] = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        try:
+            if not sep:
+                raise ValueError
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise DexfgError(f"--weight {item!r}: give NAME=VALUE, e.g. coverage=30") from None
+    return out

@@ -13,6 +13,10 @@
   (always within d1 of each other's regions) and tight precision grasps (a pen's tripod regions lie
   1-2 cm apart) are pushed apart by more than the attraction pulls them in, and the optimum leaves
   the demonstrated grasp; with it, the demonstration's own configuration is a minimum of the term.
+  Optional (``coverage``, off by default: an addition, issue 19.4): each segment's own region
+  covered, not just touched: sum_i mean_{o in O^{M^i}} dis(o, M^i). It raises the optimised
+  grasps' functionality recall (0.55 to 0.79 at weight 30, Allegro, docs/evaluation/README.md)
+  but the MuJoCo refinement gives most of that back, so it is not the default.
 * L_A, anchors: sum_i [dis(A^i, O^{A^i}) > d2] * dis(A^i, O^{A^i}).
 * L_G, gesture: lambda3 |q - q^|_1 + lambda4 |t - t^|_1 + lambda5 D(R, R^) (quaternion distance).
 * L_IP, interpenetration: lambda6 * sum relu(-SDF_hand(object samples)); also (an addition,
@@ -48,6 +52,7 @@ class LossWeights:
     object_map: float = 1.0  # |Omega_O - Omega_O^|
     hand_map: float = 1.0  # |Omega_M - Omega_M^|
     lambda1: float = 5.0  # pair-wise attraction
+    coverage: float = 0.0  # each region sample to its segment (mean, cm): the region covered, not just touched
     lambda2: float = 2.0  # non-pair repulsion
     d1: float = 2.5  # cm, repulsion truncation
     demo_floor: float = 1.0  # 1: truncate each pair at min(d1, the demonstration's own distance); 0: at d1
@@ -114,8 +119,9 @@ def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target:
         sep = t["pair_sep"]
         floor = torch.clamp(sep, max=w.d1) if w.demo_floor else torch.full_like(sep, w.d1)
         out["repulsion"] = (torch.minimum(d, floor) * (~same & valid)).sum((1, 2))
+        out["coverage"] = _coverage(hand.reshape(*idx.shape, 3), reg, same & valid) if w.coverage else zero
     else:
-        out["attraction"], out["repulsion"] = zero, zero
+        out["attraction"], out["repulsion"], out["coverage"] = zero, zero, zero
 
     # anchors: each active anchor to the nearest point of its contact region
     am = t["anchor_mask"]
@@ -133,8 +139,28 @@ def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target:
     out["self_penetration"] = model.self_penetration(T) * CM if w.lambda7 else zero
 
     out["total"] = (w.object_map * out["object_map"] + w.hand_map * out["hand_map"]
-                    + w.lambda1 * out["attraction"] - w.lambda2 * out["repulsion"] + w.anchor * out["anchor"]
+                    + w.lambda1 * out["attraction"] - w.lambda2 * out["repulsion"] + w.coverage * out["coverage"]
+                    + w.anchor * out["anchor"]
                     + w.lambda3 * out["gesture_joints"] + w.lambda4 * out["gesture_translation"]
                     + w.lambda5 * out["gesture_rotation"] + w.lambda6 * out["interpenetration"]
                     + w.hand_in_object * out["hand_in_object"] + w.lambda7 * out["self_penetration"])
     return out
+
+
+def _coverage(hand: torch.Tensor, reg: torch.Tensor, same: torch.Tensor) -> torch.Tensor:
+    """(B,) sum over segments of the mean distance (cm) from each sample of the segment's own contact
+    region to the nearest of its hand samples: 0 only where the segment lies along all of its region.
+
+    hand: (B, nS, Ks, 3) segment samples; reg: (B, nR, Kr, 3) region samples; same: (B, nS, nR) bool,
+    a segment's own (valid) region. The nearest hand sample is found without autograd and only its
+    distance is differentiated (as :func:`~dexfg_framework.geometry.distance.set_distance`).
+    """
+    B, nS, Ks, _ = hand.shape
+    has = same.any(-1)  # (B, nS)
+    own = same.float().argmax(-1)  # (B, nS): the segment's region (any, where it has none)
+    r = torch.gather(reg, 1, own[..., None, None].expand(-1, -1, reg.shape[2], 3))  # (B, nS, Kr, 3)
+    with torch.no_grad():
+        near = torch.cdist(r.reshape(B * nS, -1, 3), hand.reshape(B * nS, Ks, 3)).argmin(-1)  # (B nS, Kr)
+    h = torch.gather(hand.reshape(B * nS, Ks, 3), 1, near[..., None].expand(-1, -1, 3)).reshape(r.shape)
+    d = (h - r).norm(dim=-1).mean(-1) * CM  # (B, nS)
+    return (d * has).sum(1)

@@ -9,6 +9,7 @@ run; the CLI (``dexfg synth``) is a thin layer over it.
 from __future__ import annotations
 
 import hashlib
+import math
 import json
 import time
 from dataclasses import asdict, dataclass, field, replace
@@ -61,7 +62,22 @@ class SynthConfig:
         return asdict(self)
 
     def hash(self) -> str:
-        return hashlib.sha256(json.dumps(self.as_dict(), sort_keys=True).encode()).hexdigest()[:16]
+        """The settings' identity (a dataset's ``config_hash``). A setting added later is left out
+        while it has the value that reproduces the earlier behaviour, so datasets made before it
+        was added still resume."""
+        d = self.as_dict()
+        for path, neutral in HASH_NEUTRAL.items():
+            *parents, leaf = path
+            node = d
+            for key in parents:
+                node = node[key]
+            if node.get(leaf) == neutral:
+                del node[leaf]
+        return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:16]
+
+
+#: Settings added after datasets were made with this config, and the value that behaves as before.
+HASH_NEUTRAL: dict[tuple[str, ...], object] = {("optim", "weights", "coverage"): 0.0}
 
 
 def pose_record(W: torch.Tensor) -> dict:
@@ -426,9 +442,9 @@ LOSS_GROUPS = {
 def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, seeds: int | None = None,
                 init: str | None = None, refine: bool | None = None, seed: int | None = None,
                 off: tuple[str, ...] = (), planner: str | None = None, grasps: int | None = None,
-                refine_mode: str | None = None) -> SynthConfig:
+                refine_mode: str | None = None, weights: dict[str, float] | None = None) -> SynthConfig:
     """A SynthConfig with CLI-style overrides (``off``: loss weights, or the paper's terms L_C, L_A,
-    L_G, L_IP, L_SP, set to 0)."""
+    L_G, L_IP, L_SP, set to 0; ``weights``: loss weights by name, e.g. ``{"coverage": 30}``)."""
     off = tuple(w for name in off for w in LOSS_GROUPS.get(name, (name,)))
     optim = base.optim
     for flag, value, least in (("--steps", steps, 0), ("--seeds", seeds, 1), ("--seed", seed, 0)):
@@ -444,6 +460,13 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
             raise DexfgError(f"--off {', '.join(bad)}: not a loss term or weight (have "
                              f"{', '.join(LOSS_GROUPS)}, {', '.join(LossWeights.__dataclass_fields__)})")
         optim = replace(optim, weights=optim.weights.without(*off))
+    for name, weight in (weights or {}).items():
+        if name not in LossWeights.__dataclass_fields__:
+            raise DexfgError(f"--weight {name}={weight}: not a loss weight (have "
+                             f"{', '.join(LossWeights.__dataclass_fields__)})")
+        if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not math.isfinite(weight) or weight < 0:
+            raise DexfgError(f"--weight {name}={weight!r}: give a finite number >= 0")
+        optim = replace(optim, weights=replace(optim.weights, **{name: float(weight)}))
     kw: dict[str, Any] = {"optim": optim}
     if init is not None:
         if init not in ("mapping", "mean", "direct", "fingertip"):

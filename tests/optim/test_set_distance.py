@@ -30,3 +30,20 @@ def test_set_distance_by_hand():
     a = torch.tensor([[[[0.0, 0, 0], [1.0, 0, 0]]]])  # one set of two points
     b = torch.tensor([[[[3.0, 0, 0], [5.0, 0, 0]], [[1.0, 2.0, 0], [9.0, 9.0, 0]]]])  # two sets
     assert torch.allclose(set_distance(a, b), torch.tensor([[[2.0, 2.0]]]))
+
+
+def test_coverage_is_the_mean_distance_from_each_region_sample_to_its_own_segment():
+    from dexfg_framework.optim.losses import CM, _coverage
+
+    # two segments of two samples each; two regions, segment 0's own is region 1, segment 1 has none
+    hand = torch.tensor([[[[0.0, 0, 0], [0.02, 0, 0]], [[5.0, 5, 5], [5.0, 5, 5]]]], requires_grad=True)
+    reg = torch.tensor([[[[9.0, 9, 9], [9.0, 9, 9], [9.0, 9, 9]],
+                         [[0.0, 0.01, 0], [0.02, 0.01, 0], [0.05, 0, 0]]]])
+    same = torch.tensor([[[False, True], [False, False]]])
+    # region 1's samples are 1 cm, 1 cm and 3 cm from their nearest samples of segment 0
+    got = _coverage(hand, reg, same)
+    assert torch.allclose(got, torch.tensor([(0.01 + 0.01 + 0.03) / 3 * CM]))
+    got.sum().backward()
+    # only segment 0 is pulled: its first sample towards (0, 0.01, 0), its second towards the other two
+    assert hand.grad[0, 1].abs().sum() == 0 and hand.grad[0, 0].abs().sum() > 0
+    assert _coverage(hand, reg, torch.zeros_like(same)).item() == 0.0

@@ -158,6 +158,11 @@ def test_a_resumed_run_into_a_damaged_dataset_keeps_every_record_once(damaged):
     (["--threads", "0"], "--threads: 0 is below 1"),
     (["--seed", "-3"], "--seed: -3 is below 0"),
     (["--steps", "ten"], "'ten' is not a whole number"),
+    (["--weight", "coverage"], "--weight 'coverage': give NAME=VALUE"),
+    (["--weight", "coverage=lots"], "--weight 'coverage=lots': give NAME=VALUE"),
+    (["--weight", "coverage=-1"], "--weight coverage=-1.0: give a finite number >= 0"),
+    (["--weight", "coverage=nan"], "--weight coverage=nan: give a finite number >= 0"),
+    (["--weight", "covrage=3"], "--weight covrage=3.0: not a loss weight"),
 ])
 def test_bad_numbers_exit_2_and_write_nothing(tmp_path, args, message):
     out = tmp_path / "out"

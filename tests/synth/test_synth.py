@@ -259,3 +259,33 @@ def test_repulsion_is_flat_at_the_demonstrated_separation_and_penalises_coming_c
     closer.demo_separation = target.demo_separation
     r_closer, _ = repulsion(closer, LossWeights(), q)
     assert r_closer < at_demo - 0.1  # less repulsion credit, a higher total loss (-lambda2 * repulsion)
+
+
+def test_a_setting_added_later_keeps_the_config_hash_of_datasets_made_before_it():
+    import hashlib
+    import json
+    from dataclasses import replace
+
+    from dexfg_framework.synth.pipeline import HASH_NEUTRAL, config_with
+
+    cfg = config_with(grasps=5)
+    before = replace(cfg, optim=replace(cfg.optim, weights=replace(cfg.optim.weights, coverage=0.0)))
+    old = before.as_dict()
+    for *parents, leaf in HASH_NEUTRAL:  # the settings as they were written before these existed
+        node = old
+        for key in parents:
+            node = node[key]
+        del node[leaf]
+    assert before.hash() == hashlib.sha256(json.dumps(old, sort_keys=True).encode()).hexdigest()[:16]
+    other = replace(cfg, optim=replace(cfg.optim, weights=replace(cfg.optim.weights, coverage=7.0)))
+    assert other.hash() != before.hash()
+
+
+def test_a_weight_given_on_the_command_line_is_the_one_the_dataset_records(tmp_path):
+    out = tmp_path / "ds"
+    r = run_dexfg(["synth", "--hand", "parallel_gripper", "--category", "mug", "--instances", "0", "--steps", "2",
+                   "--seeds", "1", "--no-refine", "--threads", "1", "--weight", "coverage=30", "lambda3=2.5",
+                   "--out", str(out)])
+    assert r.returncode == 0, r.stderr
+    weights = json.loads((out / "manifest.json").read_text())["config"]["optim"]["weights"]
+    assert weights["coverage"] == 30.0 and weights["lambda3"] == 2.5
