@@ -19,4 +19,4 @@ else
 fi
 # the static checker first (settings: [tool.mypy] in pyproject.toml), then the tests
 "$DEXFG_VENV/bin/python" -m mypy
-"$DEXFG_VENV/bin/python" -m pytest -q "$@"
+"$DEXFG_VENV/bin/python" -m pytest -q --durations=25 "$@"  # the slowest tests listed: the suite must stay under 15 min
