@@ -15,7 +15,7 @@ import time
 import dexfg_framework  # noqa: F401  (first: it sets OMP_WAIT_POLICY before torch loads OpenMP)
 import torch
 
-from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_grasp, functionality, grasp_quality
+from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_grasp, grasp_quality
 from dexfg_framework.evaluate.penetration import hand_object_penetration, self_penetration
 from dexfg_framework.evaluate.protocol import object_displacement, simulate_success
 from dexfg_framework.synth.pipeline import Synthesizer, config_with
@@ -57,9 +57,7 @@ def main() -> None:
         self_penetration(ev.model, q, W, cfg.voxel)
         t["self_penetration"] = time.perf_counter() - t0
         t0 = time.perf_counter()
-        with torch.no_grad():
-            d = ev.model.signed_distance(ev.model.forward_kinematics(q, W), target.object_points.double()[None])[0]
-        functionality(d.numpy() <= cfg.contact_distance, target.object_contact.numpy() > 0.46)
+        ev.precision_recall(target, q, W)
         t["functionality"] = time.perf_counter() - t0
         t0 = time.perf_counter()
         ev.evaluate(r)

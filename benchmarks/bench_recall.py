@@ -18,8 +18,7 @@ import numpy as np
 import torch
 
 from dexfg_framework.cli.synth import weight_arguments
-from dexfg_framework.contact.extract import contact_value
-from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_grasp, functionality
+from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_grasp
 from dexfg_framework.synth.pipeline import config_with, synthesize
 from dexfg_framework.versions import environment_line
 
@@ -37,9 +36,10 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=1)
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
-    cfg = config_with(grasps=args.grasps, refine=args.refine, weights=weight_arguments(args.weight))
+    weights = weight_arguments(args.weight)
+    cfg = config_with(grasps=args.grasps, refine=args.refine, weights=weights)
     out = args.out or tempfile.mkdtemp(prefix="dexfg-recall-")
-    print(f"{args.hand}, weights {dict(weight_arguments(args.weight)) or 'default'}, "
+    print(f"{args.hand}, weights {weights or 'default'}, "
           f"{'refined' if args.refine else 'optimised'} grasps; {environment_line()}")
     P, R = [], []
     for c in args.categories:
@@ -49,11 +49,8 @@ def main() -> None:
         ds = synthesize(args.hand, c, f"{out}/{args.hand}/{c}", test, cfg)
         ps, rs = [], []
         for rec in ds.records():
-            target = ev.target(rec["instance"])
             q, W, _, _ = final_grasp(ev.model, rec)
-            d = ev.model.signed_distance(ev.model.forward_kinematics(q, W), target.object_points.double()[None])[0]
-            demo = target.object_contact.numpy() >= float(contact_value(np.array(ev.cfg.contact_distance))) - 1e-6
-            p, r = functionality(d.numpy() <= ev.cfg.contact_distance, demo)
+            p, r = ev.precision_recall(ev.target(rec["instance"]), q, W)
             ps.append(p)
             rs.append(r)
         P += ps

@@ -145,6 +145,16 @@ class GraspEvaluator:
         return replace(self.cfg.protocol, object_mass_kg=mass.kg)
 
     @torch.no_grad()
+    def precision_recall(self, target, q: torch.Tensor, W: torch.Tensor) -> tuple[float, float]:
+        """Functionality precision and recall of the (1, Ja) / (1, 4, 4) grasp on ``target``: the
+        object samples the hand is within ``contact_distance`` of, against those the demonstration
+        touches (its diffused contact map at least the map's value at that distance)."""
+        cfg, model = self.cfg, self.model
+        d = model.signed_distance(model.forward_kinematics(q, W), target.object_points.double()[None])[0].numpy()
+        demo_touch = target.object_contact.numpy() >= float(contact_value(np.array(cfg.contact_distance))) - 1e-6
+        return functionality(d <= cfg.contact_distance, demo_touch)
+
+    @torch.no_grad()
     def evaluate(self, record: dict) -> dict:
         """Every metric of one grasp record (see the module docstring)."""
         t0 = time.perf_counter()
@@ -163,10 +173,7 @@ class GraspEvaluator:
         out["penetration_depth_cm"], out["penetration_volume_cm3"] = pen["depth_cm"], pen["volume_cm3"]
         sp = self_penetration(model, q, W, cfg.voxel)
         out["self_penetration_depth_cm"], out["self_penetration_volume_cm3"] = sp["depth_cm"], sp["volume_cm3"]
-        T = model.forward_kinematics(q, W)
-        d = model.signed_distance(T, target.object_points.double()[None])[0].numpy()
-        demo_touch = target.object_contact.numpy() >= float(contact_value(np.array(cfg.contact_distance))) - 1e-6
-        out["precision"], out["recall"] = functionality(d <= cfg.contact_distance, demo_touch)
+        out["precision"], out["recall"] = self.precision_recall(target, q, W)
         if cfg.simulate:
             protocol = self.protocol_for(obj)
             out["object_mass_kg"] = round(object_mass(obj, protocol), 4)
