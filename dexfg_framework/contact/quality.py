@@ -217,13 +217,13 @@ def epsilon_l1(wrenches: np.ndarray) -> float:
 
 def epsilon_linf(wrenches: np.ndarray, directions: int = 2000, refine: int = 8, seed: int = 0) -> float:
     """GraspIt!'s L-infinity Ferrari-Canny quality of (K, E, 6) contact wrenches (each contact's
-    normal force at most 1): the in-radius of the Minkowski sum of the contacts' sets
-    conv({0} U edges), i.e. ``min over unit u of sum_k max(0, max_e u . w_ke)``. The minimum is
-    searched (random directions and the L1 hull's facet normals, the best ``refine`` polished by
-    SLSQP), so the value is an upper bound, tight to ~1e-4 on the tests' cases; 0 when the L1
-    quality is 0 (the origin is inside one set iff inside the other). On 70 grasps of the quick
-    benchmark polishing the best start alone found the same minimum (to 3e-13) as the best 8; on
-    random contacts around a sphere (many local minima) fewer than 8 starts were up to 3 % high."""
+    normal force at most 1): the in-radius of the Minkowski sum P of the contacts' sets
+    conv({0} U edges), i.e. ``min over unit u of h(u) = sum_k max(0, max_e u . w_ke)``. The minimum
+    is searched from random directions and the L1 hull's facet normals, the best ``refine`` polished
+    by :func:`_polish_linf` (a local search, so the value is an upper bound: exact on the tests'
+    hand-computed cases, to 1e-9 against the explicit Minkowski sum); 0 when the L1 quality is 0
+    (the origin is inside one set iff inside the other). On random contacts around a sphere (many
+    local minima) fewer than 8 starts were up to 3 % high."""
     return graspit_epsilons(wrenches, directions, refine, seed)[1]
 
 
@@ -231,6 +231,43 @@ def graspit_epsilons(wrenches: np.ndarray, directions: int = 2000, refine: int =
                      seed: int = 0) -> tuple[float, float]:
     """(:func:`epsilon_l1`, :func:`epsilon_linf`) of (K, E, 6) contact wrenches, the L1 hull built once."""
     return _graspit_epsilons(wrenches, directions, refine, seed)[:2]
+
+
+def _support(wrenches: np.ndarray, u: np.ndarray) -> float:
+    """h(u) = sum_k max(0, max_e u . w_ke): the support function of the Minkowski sum at ``u``."""
+    return float(np.maximum((wrenches @ u).max(1), 0.0).sum())
+
+
+def _polish_linf(wrenches: np.ndarray, u: np.ndarray, iterations: int = 50) -> float:
+    """A local minimum of h(u) / |u| from the unit direction ``u``, by linear programs.
+
+    Minimising h over the plane ``u0 . u = 1`` (an LP: minimise sum t_k, t_k >= u . w_ke, t_k >= 0)
+    gives, by LP duality, the distance along the ray u0 to the boundary of P, and at its optimum u*
+    the normal of the facet the ray meets; h(u* / |u*|) = h(u*) / |u*| <= h(u0), so stepping to that
+    normal never goes up, and a direction that is its own facet's normal (the facet's nearest point
+    to the origin lies on it) is a fixed point. A few steps; each a HiGHS LP of K + d variables.
+    Replaces an SLSQP epigraph solve that cost seconds per start on grasps with ~100 contacts."""
+    from scipy.optimize import linprog  # lazy: only this variant needs it
+
+    K, E, d = wrenches.shape
+    A = np.zeros((K * E, d + K))
+    A[:, :d] = wrenches.reshape(-1, d)
+    A[np.arange(K * E), d + np.repeat(np.arange(K), E)] = -1.0  # u . w_ke - t_k <= 0
+    cost = np.r_[np.zeros(d), np.ones(K)]
+    bounds = [(None, None)] * d + [(0.0, None)] * K
+    best = _support(wrenches, u)
+    for _ in range(iterations):
+        r = linprog(cost, A_ub=A, b_ub=np.zeros(K * E), A_eq=np.r_[u, np.zeros(K)][None], b_eq=[1.0],
+                    bounds=bounds, method="highs")
+        if r.status != 0:
+            break
+        norm = float(np.linalg.norm(r.x[:d]))
+        step = r.x[:d] / norm
+        value = _support(wrenches, step)
+        if value >= best * (1 - 1e-12):
+            break
+        u, best = step, value
+    return best
 
 
 def _graspit_epsilons(wrenches: np.ndarray, directions: int = 2000, refine: int = 8,
@@ -241,35 +278,20 @@ def _graspit_epsilons(wrenches: np.ndarray, directions: int = 2000, refine: int 
     l1, hull = _hull_in_radius(wrenches.reshape(-1, wrenches.shape[-1]))
     if l1 == 0.0 or hull is None:
         return 0.0, 0.0, hull
-    from scipy.optimize import minimize  # lazy: only this variant needs it
-
     K, E, d = wrenches.shape
-    W = wrenches.reshape(-1, d)
-
-    def h(u: np.ndarray) -> float:
-        return float(np.maximum((wrenches @ u).max(1), 0.0).sum())
-
     rng = np.random.default_rng(seed)
-    cands = np.concatenate([rng.normal(size=(directions, d)), hull.equations[:, :d]])
+    # starts: random directions and the normals of the L1 hull's ``directions`` facets nearest the
+    # origin (a grasp with 100 contacts has ~300k facets: scoring them all cost more than the rest)
+    eq = hull.equations
+    if len(eq) > directions:
+        eq = eq[np.argpartition(-eq[:, -1], directions)[:directions]]
+    cands = np.concatenate([rng.normal(size=(directions, d)), eq[:, :d]])
     cands /= np.linalg.norm(cands, axis=1, keepdims=True)
     # one matrix product for every (edge, direction) pair: (K E, n) -> per contact max over edges
-    scores = np.maximum((W @ cands.T).reshape(K, E, -1).max(1), 0.0).sum(0)
+    scores = np.maximum((wrenches.reshape(-1, d) @ cands.T).reshape(K, E, -1).max(1), 0.0).sum(0)
     best = float(scores.min())
-    owner = np.repeat(np.arange(K), E)
-    # epigraph: minimise sum t_k with t_k >= u . w_ke, t_k >= 0, |u| = 1
-    A = np.zeros((K * E, d + K))
-    A[:, :d] = -W
-    A[np.arange(K * E), d + owner] = 1.0
-    cons = [{"type": "eq", "fun": lambda x: x[:d] @ x[:d] - 1.0, "jac": lambda x: np.r_[2 * x[:d], np.zeros(K)]},
-            {"type": "ineq", "fun": lambda x: A @ x, "jac": lambda x: A}]
-    bounds = [(None, None)] * d + [(0.0, None)] * K
     for i in np.argsort(scores)[:refine]:
-        u = cands[i]
-        x0 = np.r_[u, np.maximum((wrenches @ u).max(1), 0.0)]
-        r = minimize(lambda x: x[d:].sum(), x0, jac=lambda x: np.r_[np.zeros(d), np.ones(K)], bounds=bounds,
-                     constraints=cons, method="SLSQP", options={"ftol": 1e-12, "maxiter": 300})
-        u = r.x[:d] / max(np.linalg.norm(r.x[:d]), 1e-12)
-        best = min(best, h(u))
+        best = min(best, _polish_linf(wrenches, cands[i]))
     return l1, max(best, 0.0), hull
 
 

@@ -438,9 +438,13 @@ def canonical_mesh(model: ShapeModel, code: torch.Tensor, grid: int = 64, fine_c
     return mesh
 
 
-def _sdf_lattice(model: ShapeModel, code: torch.Tensor, axes: tuple[np.ndarray, ...], chunk: int = 65536
+def _sdf_lattice(model: ShapeModel, code: torch.Tensor, axes: tuple[np.ndarray, ...], chunk: int | None = None
                  ) -> np.ndarray:
-    """The normalised SDF on the lattice ``axes`` (three 1-D arrays of normalised coordinates)."""
+    """The normalised SDF on the lattice ``axes`` (three 1-D arrays of normalised coordinates),
+    ``chunk`` points at a time (default: 4096 on a CPU, where the warp's LSTM is twice as fast on
+    cache-sized batches as on 65536-point ones, the same values; 65536 on a GPU)."""
+    if chunk is None:
+        chunk = 4096 if code.device.type == "cpu" else 65536
     pts = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
     values = []
     with torch.no_grad():

@@ -30,21 +30,25 @@ def posed(mesh, k: int, unit: float):
     return m, R, np.linalg.inv(T)
 
 
-@pytest.mark.parametrize("category, poses", [("mug", (0, 1)), ("hammer", (2, 3))])
-def test_a_held_out_instance_in_a_random_pose_and_unit_comes_back(category, poses):
+# one pose per category in CI (mm and m between them, ~30 s each); the other two, and
+# benchmarks/bench_canonicalise.py's 10 poses x 4 categories, outside it
+@pytest.mark.parametrize("category, k, unit", [
+    ("mug", 0, "mm"), ("hammer", 3, "m"),
+    pytest.param("mug", 1, "m", marks=pytest.mark.slow), pytest.param("hammer", 2, "mm", marks=pytest.mark.slow)])
+def test_a_held_out_instance_in_a_random_pose_and_unit_comes_back(category, k, unit):
     torch.set_num_threads(1)
     cat = get_registry(load_entrypoints=False).category(category)
     model = ShapeModel.load(cat.weights_path("shape_model"))
     obj = cat.instance(cat.test_indices[0])
-    for k, unit in zip(poses, (UNITS["mm"], UNITS["m"])):
-        mesh, R, undo = posed(obj.mesh, k, unit)
-        found = canonicalise(mesh, model, cat.instance(0).mesh, category_size_range(cat))
-        assert found.unit == {UNITS["mm"]: "mm", UNITS["m"]: "m"}[unit]
-        assert rotation_deg(found.best.rotation, R.T) < 5.0
-        assert found.best.scale == pytest.approx(unit)  # the object's own size: only the unit is found
-        back = mesh.vertices @ found.best.matrix()[:3, :3].T + found.best.matrix()[:3, 3]
-        assert np.abs(back - obj.mesh.vertices).max() < 0.1 * obj.diagonal  # a handle may slide a little along itself
-        assert found.runner_up is None or found.runner_up.residual >= found.best.residual
+    scale = UNITS[unit]
+    mesh, R, undo = posed(obj.mesh, k, scale)
+    found = canonicalise(mesh, model, cat.instance(0).mesh, category_size_range(cat))
+    assert found.unit == unit
+    assert rotation_deg(found.best.rotation, R.T) < 5.0
+    assert found.best.scale == pytest.approx(scale)  # the object's own size: only the unit is found
+    back = mesh.vertices @ found.best.matrix()[:3, :3].T + found.best.matrix()[:3, 3]
+    assert np.abs(back - obj.mesh.vertices).max() < 0.1 * obj.diagonal  # a handle may slide a little along itself
+    assert found.runner_up is None or found.runner_up.residual >= found.best.residual
 
 
 def test_units_are_found_from_the_category_size_range():
