@@ -85,6 +85,16 @@ def functionality(touched: np.ndarray, demo: np.ndarray) -> tuple[float, float]:
     return float(precision), float(recall)
 
 
+def demonstration_touches(object_contact, contact_distance: float) -> np.ndarray:
+    """(N,) bool: the object samples the demonstration touches, for functionality precision and
+    recall: its diffused contact map (N,) at least the map's value at ``contact_distance`` (metres;
+    :func:`~dexfg_framework.contact.extract.contact_value`), i.e. the samples the human hand came
+    within that distance of, as the grasp's touched samples are those the robot hand is within it of.
+    The one definition: the evaluator and DexFG-Net's ranking both use it."""
+    c = object_contact.detach().cpu().numpy() if isinstance(object_contact, torch.Tensor) else np.asarray(object_contact)
+    return c >= float(contact_value(np.array(contact_distance))) - 1e-6
+
+
 def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: ObjectMesh,
                   cfg: EvalConfig = EvalConfig()) -> dict:
     """eps-quality of grasp (1, Ja) ``q`` at (1, 4, 4) ``wrist`` on ``obj`` and its number of contacts."""
@@ -151,8 +161,7 @@ class GraspEvaluator:
         touches (its diffused contact map at least the map's value at that distance)."""
         cfg, model = self.cfg, self.model
         d = model.signed_distance(model.forward_kinematics(q, W), target.object_points.double()[None])[0].numpy()
-        demo_touch = target.object_contact.numpy() >= float(contact_value(np.array(cfg.contact_distance))) - 1e-6
-        return functionality(d <= cfg.contact_distance, demo_touch)
+        return functionality(d <= cfg.contact_distance, demonstration_touches(target.object_contact, cfg.contact_distance))
 
     @torch.no_grad()
     def evaluate(self, record: dict) -> dict:

@@ -29,7 +29,7 @@ from dexfg_framework import __version__
 from dexfg_framework.atomic import atomic_path
 from dexfg_framework.contact.posed_hand import PosedHand
 from dexfg_framework.contact.render import render_grasp_views
-from dexfg_framework.evaluate.metrics import functionality
+from dexfg_framework.evaluate.metrics import demonstration_touches, functionality
 from dexfg_framework.nets.data import hand_depth
 from dexfg_framework.nets.features import RefineFeatures, object_input
 from dexfg_framework.nets.grasp import GraspCoder
@@ -144,7 +144,7 @@ class NetPlanner:
         T = self.model.forward_kinematics(q, W)
         d = self.model.signed_distance(T, target.object_points.to(q)[None].expand(n, -1, -1)).cpu().numpy()
         depth = hand_depth(self.model, target, q, W).cpu().numpy()
-        demo = target.object_contact.cpu().numpy() >= 0.5
+        demo = demonstration_touches(target.object_contact, cfg.contact_distance)  # as the evaluator counts it
         q0, W0 = self.coder.decode(g0)
         rows = []
         for i in range(n):

@@ -391,3 +391,22 @@ def test_shipped_weights_cover_every_category_and_never_saw_a_test_instance(hand
             test = {cat.instance_name(i) for i in cat.test_indices}
             assert seen["instances"] and not set(seen["instances"]) & test
         assert net.info["seed"] == 0 and net.info["command"].startswith(f"dexfg train {kind} --hand {hand}")
+
+
+def test_planned_grasps_are_ranked_by_the_evaluators_precision_and_recall(tiny_nets):
+    """The planner's ranking counts touched and demonstrated samples as `dexfg eval` does (one
+    definition, evaluate/metrics.py: demonstration_touches): the precision and recall it ranks by
+    are the evaluator's for the same grasp on the same target (up to float32 against float64)."""
+    from dexfg_framework.evaluate.metrics import GraspEvaluator
+    from dexfg_framework.registry import get_registry
+    from dexfg_framework.nets.plan import NetPlanner, PlanConfig
+
+    reg = get_registry(load_entrypoints=False)
+    planner = NetPlanner("allegro", "mug", registry=reg, sampler=str(tiny_nets["sampler"]),
+                         refiner=str(tiny_nets["refine"]))
+    obj = planner.category.instance(16)
+    grasps, target, _ = planner.plan_object(obj, None, PlanConfig(grasps=4, candidates=1, sim_refine=False))
+    ev = GraspEvaluator("allegro", "mug", registry=reg)
+    for g in grasps:
+        p, r = ev.precision_recall(ev.target(obj.name), g.q.double(), g.wrist.double())
+        assert (g.precision, g.recall) == pytest.approx((p, r), abs=2e-3)
