@@ -1,11 +1,16 @@
 """Functionality precision and recall of DexFG grasps under loss-weight overrides (issue 19.4).
 
     python benchmarks/bench_recall.py --hand allegro --weight coverage=30 [--refine] [--out DIR]
+    python benchmarks/bench_recall.py --hand allegro --datasets OUT/dexfg_allegro [--contact-mm 2 5 10 20]
 
 Synthesises 5 grasps on each category's first test instance (the quick benchmark's objects) with
 the given loss weights and prints each category's precision / recall and their means, of the
 optimised grasps or, with ``--refine``, of the MuJoCo-refined ones (no SR simulation: the
-functionality metrics only, as ``dexfg eval`` computes them).
+functionality metrics only, as ``dexfg eval`` computes them). ``--datasets DIR``: score the
+datasets already in DIR/CATEGORY (e.g. a benchmark row's) instead, their final grasps (refined
+where refined) and, with ``--optimised``, the optimised ones. ``--contact-mm``: the contact distance
+(both sides: the robot hand within it, the demonstration's map at least its value there; the
+evaluator's is 5 mm), several for one table.
 """
 from __future__ import annotations
 
@@ -18,7 +23,9 @@ import numpy as np
 import torch
 
 from dexfg_framework.cli.synth import weight_arguments
+from dexfg_framework.contact.author import pose_to_wrist
 from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_grasp
+from dexfg_framework.synth.dataset import GraspDataset
 from dexfg_framework.synth.pipeline import config_with, synthesize
 from dexfg_framework.versions import environment_line
 
@@ -34,30 +41,46 @@ def main() -> None:
     ap.add_argument("--grasps", type=int, default=5)
     ap.add_argument("--out", default=None, help="dataset folders go here (default: a temporary folder)")
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--datasets", default=None, help="score DIR/CATEGORY datasets instead of synthesising")
+    ap.add_argument("--optimised", action="store_true", help="with --datasets: the optimised grasps, not the final")
+    ap.add_argument("--contact-mm", type=float, nargs="+", default=[5.0])
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     weights = weight_arguments(args.weight)
     cfg = config_with(grasps=args.grasps, refine=args.refine, weights=weights)
     out = args.out or tempfile.mkdtemp(prefix="dexfg-recall-")
-    print(f"{args.hand}, weights {weights or 'default'}, "
-          f"{'refined' if args.refine else 'optimised'} grasps; {environment_line()}")
-    P, R = [], []
+    what = (f"datasets in {args.datasets}, their {'optimised' if args.optimised else 'final'} grasps" if args.datasets
+            else f"weights {weights or 'default'}, {'refined' if args.refine else 'optimised'} grasps")
+    print(f"{args.hand}, {what}; {environment_line()}")
+    distances = [mm / 1000 for mm in args.contact_mm]
+    P: dict[float, list[float]] = {d: [] for d in distances}
+    R: dict[float, list[float]] = {d: [] for d in distances}
     for c in args.categories:
         t0 = time.perf_counter()
-        ev = GraspEvaluator(args.hand, c, EvalConfig(simulate=False))
-        test = ev.syn.category.test_indices[:1]
-        ds = synthesize(args.hand, c, f"{out}/{args.hand}/{c}", test, cfg)
-        ps, rs = [], []
-        for rec in ds.records():
-            q, W, _, _ = final_grasp(ev.model, rec)
-            p, r = ev.precision_recall(ev.target(rec["instance"]), q, W)
-            ps.append(p)
-            rs.append(r)
-        P += ps
-        R += rs
-        print(f"{c:12s} precision {np.mean(ps):.2f} recall {np.mean(rs):.2f}  ({time.perf_counter() - t0:.0f} s)", flush=True)
-    print(f"mean over {len(P)} grasps: precision {np.mean(P):.3f} recall {np.mean(R):.3f}")
-
+        evs = {d: GraspEvaluator(args.hand, c, EvalConfig(simulate=False, contact_distance=d)) for d in distances}
+        ev = evs[distances[0]]
+        if args.datasets:
+            ds = GraspDataset.open(f"{args.datasets}/{c}")
+        else:
+            ds = synthesize(args.hand, c, f"{out}/{args.hand}/{c}", ev.syn.category.test_indices[:1], cfg)
+        line = []
+        for d, e in evs.items():
+            ps, rs = [], []
+            for rec in ds.records():
+                if args.optimised:
+                    q = ev.model.actuated_from_dict(rec["optimized"]["q"], torch.float64)
+                    W = pose_to_wrist(rec["optimized"]["wrist"]["position"], rec["optimized"]["wrist"]["quaternion_wxyz"])
+                else:
+                    q, W, _, _ = final_grasp(ev.model, rec)
+                p, r = e.precision_recall(e.target(rec["instance"]), q, W)
+                ps.append(p)
+                rs.append(r)
+            P[d] += ps
+            R[d] += rs
+            line.append(f"{d * 1000:g} mm P {np.mean(ps):.2f} R {np.mean(rs):.2f}")
+        print(f"{c:12s} " + " | ".join(line) + f"  ({time.perf_counter() - t0:.0f} s)", flush=True)
+    for d in distances:
+        print(f"contact {d * 1000:g} mm, mean over {len(P[d])} grasps: precision {np.mean(P[d]):.3f} recall {np.mean(R[d]):.3f}")
 
 if __name__ == "__main__":
     main()
