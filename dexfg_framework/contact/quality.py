@@ -111,6 +111,20 @@ def epsilon_quality(wrenches) -> float:
     return _hull_in_radius(wrenches)[0]
 
 
+def _convex_hull(points: np.ndarray) -> ConvexHull | None:
+    """qhull's hull of (M, d) points, None where they span no volume. A near-degenerate set (a thin
+    knife's torques) can stop qhull's default options with a "wide merge" topology error where the
+    hull is fine: retried allowing it (Q12; the same in-radius as a joggled hull to 1e-11 on such a
+    grasp, which used to be reported as 0); a flat set fails again."""
+    try:
+        return ConvexHull(points)
+    except QhullError:
+        try:
+            return ConvexHull(points, qhull_options="Qt Qx Q12")
+        except QhullError:
+            return None
+
+
 def _hull_in_radius(wrenches) -> tuple[float, ConvexHull | None]:
     """:func:`epsilon_quality` and the hull it measured (None where there is none), so that a
     caller needing the hull's facets too (the L-infinity search) does not build it again."""
@@ -122,9 +136,8 @@ def _hull_in_radius(wrenches) -> tuple[float, ConvexHull | None]:
     w = np.unique(w, axis=0)  # repeated edges (mu = 0) add nothing
     if len(w) < w.shape[1] + 1:
         return 0.0, None
-    try:
-        hull = ConvexHull(w)
-    except QhullError:  # flat or otherwise degenerate: no volume, no ball
+    hull = _convex_hull(w)
+    if hull is None:  # flat or otherwise degenerate: no volume, no ball
         return 0.0, None
     eps = float(-hull.equations[:, -1].max())
     tol = 1e-12 * float(np.abs(w).max())
@@ -280,15 +293,16 @@ def _graspit_epsilons(wrenches: np.ndarray, directions: int = 2000, refine: int 
         return 0.0, 0.0, hull
     K, E, d = wrenches.shape
     rng = np.random.default_rng(seed)
-    # starts: random directions and the normals of the L1 hull's ``directions`` facets nearest the
-    # origin (a grasp with 100 contacts has ~300k facets: scoring them all cost more than the rest)
-    eq = hull.equations
-    if len(eq) > directions:
-        eq = eq[np.argpartition(-eq[:, -1], directions)[:directions]]
-    cands = np.concatenate([rng.normal(size=(directions, d)), eq[:, :d]])
+    # starts: random directions and every facet normal of the L1 hull (a grasp with 100 contacts
+    # has ~300k: scored in blocks, so memory stays bounded; the 2000 nearest facets alone were up
+    # to 7 % high on the quick benchmark's knife grasps)
+    cands = np.concatenate([rng.normal(size=(directions, d)), hull.equations[:, :d]])
     cands /= np.linalg.norm(cands, axis=1, keepdims=True)
-    # one matrix product for every (edge, direction) pair: (K E, n) -> per contact max over edges
-    scores = np.maximum((wrenches.reshape(-1, d) @ cands.T).reshape(K, E, -1).max(1), 0.0).sum(0)
+    # one matrix product per block for every (edge, direction) pair: (K E, n) -> per contact max over edges
+    flat = wrenches.reshape(-1, d)
+    block = max(1, 2 ** 24 // (K * E))
+    scores = np.concatenate([np.maximum((flat @ cands[i:i + block].T).reshape(K, E, -1).max(1), 0.0).sum(0)
+                             for i in range(0, len(cands), block)])
     best = float(scores.min())
     for i in np.argsort(scores)[:refine]:
         best = min(best, _polish_linf(wrenches, cands[i]))
@@ -305,9 +319,8 @@ def q1_dexgraspnet(points, inward_normals, origin, mu: float = 1.0, n_edges: int
     if len(w) == 0:
         return 0.0
     w = np.concatenate([w, np.zeros((1, 6))])
-    try:
-        hull = ConvexHull(w)
-    except QhullError:
+    hull = _convex_hull(w)
+    if hull is None:
         return 0.0
     return float(min(1.0, np.abs(hull.equations[:, -1]).min()))
 

@@ -210,6 +210,26 @@ def test_both_graspit_variants_from_one_hull_equal_each_alone():
     assert linf > l1  # each contact's force bounded alone: the larger set
 
 
+def test_a_near_degenerate_wrench_set_that_stops_qhull_still_gets_its_in_radius():
+    """The contacts of a GraspIt!-style grasp on the quick benchmark's thin knife (86 contacts,
+    stored in data/): qhull's default options stop with a "wide merge" topology error on their
+    wrenches, which used to be reported as eps 0 (no force closure). The in-radius is the joggled
+    hull's (qhull's QJ, computed here), and L-infinity is above L1 as always."""
+    from pathlib import Path
+
+    from scipy.spatial import ConvexHull
+
+    from dexfg_framework.contact.quality import graspit_epsilons, unit_normal_force_wrenches
+
+    z = np.load(Path(__file__).parent / "data" / "thin_knife_contacts.npz")
+    w = unit_normal_force_wrenches(z["points"], z["inward_normals"], z["centre"], 0.5, 8, 1.0 / float(z["radius"]))
+    joggled = float(-ConvexHull(np.unique(w.reshape(-1, 6), axis=0), qhull_options="QJ").equations[:, -1].max())
+    l1, linf = graspit_epsilons(w)
+    assert joggled > 0.05
+    assert l1 == pytest.approx(joggled, rel=1e-6)
+    assert linf > l1
+
+
 def test_own_eps_read_off_the_graspit_hull_equals_its_own_hull():
     """DexFG's own eps is computed from GraspIt!'s L1 hull scaled per axis (the evaluation builds one
     hull, not two): the same value as the hull of the scaled wrenches, and as grasp_epsilon."""
