@@ -420,6 +420,9 @@ class HandModel:
 
         Links without collision geometry get ``+inf`` in the per-link form.
         """
+        if not per_link and torch.is_grad_enabled() and (T_world_link.requires_grad or x.requires_grad) \
+                and self._kind_slices["mesh"][1] == self._kind_slices["mesh"][0]:
+            return self._nearest_shape_distance(T_world_link, x)
         d = self.shape_signed_distance(T_world_link, x)
         if not per_link:
             return d.min(-1).values
@@ -427,6 +430,39 @@ class HandModel:
         out = torch.full((*d.shape[:2], len(self.link_names)), float("inf"), dtype=d.dtype, device=d.device)
         idx = c["shape_link"].expand(*d.shape[:2], -1)
         return out.scatter_reduce(2, idx, d, reduce="amin", include_self=True)
+
+    def _nearest_shape_distance(self, T_world_link: Tensor, x: Tensor) -> Tensor:
+        """(B, N) the hand's signed distance at (B, N, 3) points, differentiated through each point's
+        nearest shape only: the same value and gradient as ``shape_signed_distance(...).min(-1)``
+        (at an exact tie the gradient goes to one of the tied shapes, as ``min``'s), but the shape is
+        found without autograd, so the backward pass is over (B, N) distances, not (B, N, S), where
+        it was most of the optimiser's step. Primitive shapes only (a mesh grid is per shape)."""
+        with torch.no_grad():
+            nearest = self.shape_signed_distance(T_world_link.detach(), x.detach()).argmin(-1)  # (B, N)
+        c = self._t(x.dtype, x.device)
+        T_world_shape = T_world_link[:, c["shape_link"]] @ c["shape_T"]  # (B, S, 4, 4)
+        B, N = nearest.shape  # a batch of 1 on either side broadcasts, as in shape_signed_distance
+        T = torch.gather(T_world_shape.expand(B, -1, -1, -1), 1, nearest[..., None, None].expand(-1, -1, 4, 4))
+        R, t = T[..., :3, :3], T[..., :3, 3]  # (B, N, 3, 3), (B, N, 3): each point's nearest shape
+        local = ((x.expand(B, -1, -1) - t)[..., None, :] @ R)[..., 0, :]  # (B, N, 3): R^T (x - t)
+        out = torch.zeros_like(local[..., 0])
+        for kind, (s, e) in self._kind_slices.items():
+            if e == s:
+                continue
+            on = (nearest >= s) & (nearest < e)
+            idx = (nearest - s).clamp(0, e - s - 1)
+            if kind == "box":
+                value = sdf_fn.sdf_box(local, c["params_box"][idx])
+            elif kind == "sphere":
+                value = sdf_fn.sdf_sphere(local, c["params_sphere"][idx, 0])
+            elif kind == "capsule":
+                pr = c["params_capsule"][idx]
+                value = sdf_fn.sdf_capsule(local, pr[..., 0], pr[..., 1])
+            else:
+                pr = c["params_cylinder"][idx]
+                value = sdf_fn.sdf_cylinder(local, pr[..., 0], pr[..., 1])
+            out = torch.where(on, value, out)
+        return out
 
     def self_penetration(self, T_world_link: Tensor) -> Tensor:
         """(B,) sum of penetration depths of each link's sampled points into other, non-adjacent links.

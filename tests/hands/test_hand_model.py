@@ -188,3 +188,24 @@ def test_mesh_collision_links_in_every_format(hand_copy, ext):
     d = m.signed_distance(T, x)[0]
     err = palm[0].sdf_error
     assert abs(float(d[0]) + 0.02) <= err and abs(float(d[1]) - 0.01) <= err
+
+
+@pytest.mark.parametrize("hand", ["allegro", "shadow", "schunk_svh", "barrett", "parallel_gripper", "hit_dlr_ii"])
+def test_signed_distance_through_the_nearest_shape_has_the_min_over_shapes_value_and_gradient(hand):
+    """With autograd on, signed_distance differentiates each point's nearest shape only (found
+    without autograd): the value and gradients of the min over every shape, to float32 rounding,
+    for every built-in hand's mix of boxes, spheres, capsules and cylinders."""
+    model = hand_model(hand)
+    gen = torch.Generator().manual_seed(0)
+    lo, hi = model.limits(torch.float32)
+    q = (lo + (hi - lo) * torch.rand(6, model.doa, generator=gen)).requires_grad_()
+    W = torch.eye(4).repeat(6, 1, 1)
+    x = ((torch.rand(6, 400, 3, generator=gen) - 0.5) * 0.3).requires_grad_()
+    full = model.shape_signed_distance(model.forward_kinematics(q, W), x).min(-1).values
+    g_full = torch.autograd.grad(full.square().sum(), (q, x))
+    nearest = model.signed_distance(model.forward_kinematics(q, W), x)
+    g_near = torch.autograd.grad(nearest.square().sum(), (q, x))
+    assert (full < 0).any() and (full > 0).any()  # points inside and outside the hand
+    assert torch.allclose(nearest, full, atol=1e-7)
+    for a, b in zip(g_near, g_full):
+        assert torch.allclose(a, b, rtol=1e-4, atol=1e-6 * float(b.abs().max()))
