@@ -23,8 +23,7 @@ import numpy as np
 import torch
 
 from dexfg_framework.cli.synth import weight_arguments
-from dexfg_framework.contact.author import pose_to_wrist
-from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_grasp
+from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, final_grasp, recorded_grasp
 from dexfg_framework.synth.dataset import GraspDataset
 from dexfg_framework.synth.pipeline import config_with, synthesize
 from dexfg_framework.versions import environment_line
@@ -57,30 +56,27 @@ def main() -> None:
     R: dict[float, list[float]] = {d: [] for d in distances}
     for c in args.categories:
         t0 = time.perf_counter()
-        evs = {d: GraspEvaluator(args.hand, c, EvalConfig(simulate=False, contact_distance=d)) for d in distances}
-        ev = evs[distances[0]]
+        ev = GraspEvaluator(args.hand, c, EvalConfig(simulate=False))
         if args.datasets:
             ds = GraspDataset.open(f"{args.datasets}/{c}")
         else:
             ds = synthesize(args.hand, c, f"{out}/{args.hand}/{c}", ev.syn.category.test_indices[:1], cfg)
+        scores: dict[float, list[tuple[float, float]]] = {d: [] for d in distances}
+        for rec in ds.records():
+            q, W = recorded_grasp(ev.model, rec, "optimized") if args.optimised else final_grasp(ev.model, rec)[:2]
+            target = ev.target(rec["instance"])
+            for d in distances:
+                scores[d].append(ev.precision_recall(target, q, W, contact_distance=d))
         line = []
-        for d, e in evs.items():
-            ps, rs = [], []
-            for rec in ds.records():
-                if args.optimised:
-                    q = ev.model.actuated_from_dict(rec["optimized"]["q"], torch.float64)
-                    W = pose_to_wrist(rec["optimized"]["wrist"]["position"], rec["optimized"]["wrist"]["quaternion_wxyz"])
-                else:
-                    q, W, _, _ = final_grasp(ev.model, rec)
-                p, r = e.precision_recall(e.target(rec["instance"]), q, W)
-                ps.append(p)
-                rs.append(r)
+        for d, pr in scores.items():
+            ps, rs = [p for p, _ in pr], [r for _, r in pr]
             P[d] += ps
             R[d] += rs
             line.append(f"{d * 1000:g} mm P {np.mean(ps):.2f} R {np.mean(rs):.2f}")
         print(f"{c:12s} " + " | ".join(line) + f"  ({time.perf_counter() - t0:.0f} s)", flush=True)
     for d in distances:
         print(f"contact {d * 1000:g} mm, mean over {len(P[d])} grasps: precision {np.mean(P[d]):.3f} recall {np.mean(R[d]):.3f}")
+
 
 if __name__ == "__main__":
     main()

@@ -5,6 +5,7 @@ are both dimensionless (unit-norm edge forces).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -251,8 +252,9 @@ def _support(wrenches: np.ndarray, u: np.ndarray) -> float:
     return float(np.maximum((wrenches @ u).max(1), 0.0).sum())
 
 
-def _polish_linf(wrenches: np.ndarray, u: np.ndarray, iterations: int = 50) -> float:
-    """A local minimum of h(u) / |u| from the unit direction ``u``, by linear programs.
+def _polish_linf(wrenches: np.ndarray, starts: np.ndarray, iterations: int = 50) -> float:
+    """The lowest local minimum of h(u) / |u| reached from the (n, d) unit directions ``starts``,
+    by linear programs (one constraint matrix for all of them).
 
     Minimising h over the plane ``u0 . u = 1`` (an LP: minimise sum t_k, t_k >= u . w_ke, t_k >= 0)
     gives, by LP duality, the distance along the ray u0 to the boundary of P, and at its optimum u*
@@ -268,19 +270,21 @@ def _polish_linf(wrenches: np.ndarray, u: np.ndarray, iterations: int = 50) -> f
     A[np.arange(K * E), d + np.repeat(np.arange(K), E)] = -1.0  # u . w_ke - t_k <= 0
     cost = np.r_[np.zeros(d), np.ones(K)]
     bounds = [(None, None)] * d + [(0.0, None)] * K
-    best = _support(wrenches, u)
-    for _ in range(iterations):
-        r = linprog(cost, A_ub=A, b_ub=np.zeros(K * E), A_eq=np.r_[u, np.zeros(K)][None], b_eq=[1.0],
-                    bounds=bounds, method="highs")
-        if r.status != 0:
-            break
-        norm = float(np.linalg.norm(r.x[:d]))
-        step = r.x[:d] / norm
-        value = _support(wrenches, step)
-        if value >= best * (1 - 1e-12):
-            break
-        u, best = step, value
-    return best
+    lowest = math.inf
+    for u in starts:
+        best = _support(wrenches, u)
+        for _ in range(iterations):
+            r = linprog(cost, A_ub=A, b_ub=np.zeros(K * E), A_eq=np.r_[u, np.zeros(K)][None], b_eq=[1.0],
+                        bounds=bounds, method="highs")
+            if r.status != 0:
+                break
+            step = r.x[:d] / float(np.linalg.norm(r.x[:d]))
+            value = _support(wrenches, step)
+            if value >= best * (1 - 1e-12):
+                break
+            u, best = step, value
+        lowest = min(lowest, best)
+    return lowest
 
 
 def _graspit_epsilons(wrenches: np.ndarray, directions: int = 2000, refine: int = 8,
@@ -303,9 +307,7 @@ def _graspit_epsilons(wrenches: np.ndarray, directions: int = 2000, refine: int 
     block = max(1, 2 ** 24 // (K * E))
     scores = np.concatenate([np.maximum((flat @ cands[i:i + block].T).reshape(K, E, -1).max(1), 0.0).sum(0)
                              for i in range(0, len(cands), block)])
-    best = float(scores.min())
-    for i in np.argsort(scores)[:refine]:
-        best = min(best, _polish_linf(wrenches, cands[i]))
+    best = min(float(scores.min()), _polish_linf(wrenches, cands[np.argsort(scores)[:refine]]))
     return l1, max(best, 0.0), hull
 
 

@@ -101,14 +101,19 @@ def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: O
     return quality.grasp_quality(model, q, wrist, obj, cfg.quality_settings())
 
 
+def recorded_grasp(model: HandModel, record: dict, which: str) -> tuple[torch.Tensor, torch.Tensor]:
+    """(1, Ja) joints and (1, 4, 4) palm pose of a record's ``which`` grasp ("optimized" or "refined")."""
+    g = record[which]
+    return model.actuated_from_dict(g["q"], torch.float64), pose_to_wrist(g["wrist"]["position"],
+                                                                           g["wrist"]["quaternion_wxyz"])
+
+
 def final_grasp(model: HandModel, record: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, str]:
     """A record's final grasp: (1, Ja) joints, (1, 4, 4) palm pose, (1, Ja) the servo command that
     holds it (a refined grasp's optimised joints), and which grasp it is."""
     which = "refined" if record.get("refined") else "optimized"
-    g = record[which]
-    q = model.actuated_from_dict(g["q"], torch.float64)
-    command = model.actuated_from_dict(record["optimized"]["q"], torch.float64)
-    return q, pose_to_wrist(g["wrist"]["position"], g["wrist"]["quaternion_wxyz"]), command, which
+    q, W = recorded_grasp(model, record, which)
+    return q, W, recorded_grasp(model, record, "optimized")[0], which
 
 
 class GraspEvaluator:
@@ -155,13 +160,15 @@ class GraspEvaluator:
         return replace(self.cfg.protocol, object_mass_kg=mass.kg)
 
     @torch.no_grad()
-    def precision_recall(self, target, q: torch.Tensor, W: torch.Tensor) -> tuple[float, float]:
+    def precision_recall(self, target, q: torch.Tensor, W: torch.Tensor,
+                         contact_distance: float | None = None) -> tuple[float, float]:
         """Functionality precision and recall of the (1, Ja) / (1, 4, 4) grasp on ``target``: the
-        object samples the hand is within ``contact_distance`` of, against those the demonstration
-        touches (its diffused contact map at least the map's value at that distance)."""
-        cfg, model = self.cfg, self.model
+        object samples the hand is within ``contact_distance`` (default the config's) of, against
+        those the demonstration touches (its diffused contact map at least the map's value there)."""
+        model = self.model
+        dist = self.cfg.contact_distance if contact_distance is None else contact_distance
         d = model.signed_distance(model.forward_kinematics(q, W), target.object_points.double()[None])[0].numpy()
-        return functionality(d <= cfg.contact_distance, demonstration_touches(target.object_contact, cfg.contact_distance))
+        return functionality(d <= dist, demonstration_touches(target.object_contact, dist))
 
     @torch.no_grad()
     def evaluate(self, record: dict) -> dict:

@@ -42,6 +42,21 @@ class SurfaceSamples:
     segment: np.ndarray  # (P,) canonical segment index, -1 for links mapped to none
 
 
+def _primitive_sdf(kind: str, p: Tensor, params: Tensor) -> Tensor:
+    """(...) signed distance of (..., 3) shape-frame points to a box, sphere, capsule or cylinder
+    whose parameters (..., k) broadcast against them (box: half sizes; sphere: radius; capsule and
+    cylinder: radius, half length)."""
+    if kind == "box":
+        return sdf_fn.sdf_box(p, params)
+    if kind == "sphere":
+        return sdf_fn.sdf_sphere(p, params[..., 0])
+    if kind == "capsule":
+        return sdf_fn.sdf_capsule(p, params[..., 0], params[..., 1])
+    if kind == "cylinder":
+        return sdf_fn.sdf_cylinder(p, params[..., 0], params[..., 1])
+    raise ValueError(f"not a primitive shape kind: {kind!r}")
+
+
 class HandModel:
     """A differentiable hand built from a :class:`HandDescription`.
 
@@ -396,18 +411,7 @@ class HandModel:
             if e == s:
                 continue
             p = local[:, :, s:e]
-            if kind == "box":
-                out.append(sdf_fn.sdf_box(p, c["params_box"]))
-            elif kind == "sphere":
-                out.append(sdf_fn.sdf_sphere(p, c["params_sphere"][:, 0]))
-            elif kind == "capsule":
-                pr = c["params_capsule"]
-                out.append(sdf_fn.sdf_capsule(p, pr[:, 0], pr[:, 1]))
-            elif kind == "cylinder":
-                pr = c["params_cylinder"]
-                out.append(sdf_fn.sdf_cylinder(p, pr[:, 0], pr[:, 1]))
-            else:
-                out.append(self._mesh_grids(p))
+            out.append(self._mesh_grids(p) if kind == "mesh" else _primitive_sdf(kind, p, c[f"params_{kind}"]))
         return torch.cat(out, -1)
 
     @property
@@ -450,18 +454,8 @@ class HandModel:
             if e == s:
                 continue
             on = (nearest >= s) & (nearest < e)
-            idx = (nearest - s).clamp(0, e - s - 1)
-            if kind == "box":
-                value = sdf_fn.sdf_box(local, c["params_box"][idx])
-            elif kind == "sphere":
-                value = sdf_fn.sdf_sphere(local, c["params_sphere"][idx, 0])
-            elif kind == "capsule":
-                pr = c["params_capsule"][idx]
-                value = sdf_fn.sdf_capsule(local, pr[..., 0], pr[..., 1])
-            else:
-                pr = c["params_cylinder"][idx]
-                value = sdf_fn.sdf_cylinder(local, pr[..., 0], pr[..., 1])
-            out = torch.where(on, value, out)
+            params = c[f"params_{kind}"][(nearest - s).clamp(0, e - s - 1)]  # (B, N, k): each point's own shape's
+            out = torch.where(on, _primitive_sdf(kind, local, params), out)
         return out
 
     def self_penetration(self, T_world_link: Tensor) -> Tensor:
