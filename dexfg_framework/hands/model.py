@@ -21,6 +21,7 @@ from torch import Tensor
 from dexfg_framework import canonical
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.geometry import sdf as sdf_fn
+from dexfg_framework.geometry.distance import even_blocks, rows_per_chunk
 from dexfg_framework.geometry.transforms import as_transform
 from dexfg_framework.hands.description import HandDescription, load_hand_folder
 from dexfg_framework.hands.geometry import CollisionShape, build_shapes, sample_surface
@@ -427,13 +428,41 @@ class HandModel:
         if not per_link and torch.is_grad_enabled() and (T_world_link.requires_grad or x.requires_grad) \
                 and self._kind_slices["mesh"][1] == self._kind_slices["mesh"][0]:
             return self._nearest_shape_distance(T_world_link, x)
-        d = self.shape_signed_distance(T_world_link, x)
         if not per_link:
-            return d.min(-1).values
+            if torch.is_grad_enabled() and (T_world_link.requires_grad or x.requires_grad):
+                return self.shape_signed_distance(T_world_link, x).min(-1).values
+            return self._rows_in_blocks(lambda T, p: self.shape_signed_distance(T, p).min(-1).values, T_world_link, x)
+        d = self.shape_signed_distance(T_world_link, x)
         c = self._t(x.dtype, x.device)
         out = torch.full((*d.shape[:2], len(self.link_names)), float("inf"), dtype=d.dtype, device=d.device)
         idx = c["shape_link"].expand(*d.shape[:2], -1)
         return out.scatter_reduce(2, idx, d, reduce="amin", include_self=True)
+
+    def nearest_shape(self, T_world_link: Tensor, x: Tensor) -> Tensor:
+        """(B, N) index of the shape nearest each of the (B, N, 3) world points (signed distance;
+        :meth:`shape_signed_distance`'s order), without autograd, a cache-sized block of rows at a
+        time on a CPU (2-3x faster than all B rows' (B, N, S, 3) temporaries at once)."""
+        return self._rows_in_blocks(lambda T, p: self.shape_signed_distance(T, p).argmin(-1), T_world_link, x)
+
+    def _rows_in_blocks(self, fn, T_world_link: Tensor, x: Tensor) -> Tensor:
+        """``fn(T, x)`` -> (b, n) over blocks of rows and, where one row is larger, of its points
+        (each block's (b, n, S, 3) local coordinates fit the cache on a CPU; one block on a GPU),
+        without autograd; a batch of 1 on either side broadcasts."""
+        B, N = max(T_world_link.shape[0], x.shape[0]), x.shape[1]
+        per_point = len(self._shape_link) * 3
+        rows = rows_per_chunk(x.device, N * per_point)
+        points = N if rows > 1 else rows_per_chunk(x.device, per_point)
+        if B == 0 or (rows >= B and points >= N):
+            with torch.no_grad():
+                return fn(T_world_link, x)
+        rows, points = even_blocks(B, rows), even_blocks(N, points)
+
+        def part(v: Tensor, s: int) -> Tensor:
+            return v if v.shape[0] == 1 else v[s:s + rows]
+
+        with torch.no_grad():
+            return torch.cat([torch.cat([fn(part(T_world_link, s), part(x, s)[:, k:k + points])
+                                         for k in range(0, N, points)], 1) for s in range(0, B, rows)])
 
     def _nearest_shape_distance(self, T_world_link: Tensor, x: Tensor) -> Tensor:
         """(B, N) the hand's signed distance at (B, N, 3) points, differentiated through each point's
@@ -441,8 +470,7 @@ class HandModel:
         (at an exact tie the gradient goes to one of the tied shapes, as ``min``'s), but the shape is
         found without autograd, so the backward pass is over (B, N) distances, not (B, N, S), where
         it was most of the optimiser's step. Primitive shapes only (a mesh grid is per shape)."""
-        with torch.no_grad():
-            nearest = self.shape_signed_distance(T_world_link.detach(), x.detach()).argmin(-1)  # (B, N)
+        nearest = self.nearest_shape(T_world_link.detach(), x.detach())  # (B, N)
         c = self._t(x.dtype, x.device)
         T_world_shape = T_world_link[:, c["shape_link"]] @ c["shape_T"]  # (B, S, 4, 4)
         B, N = nearest.shape  # a batch of 1 on either side broadcasts, as in shape_signed_distance

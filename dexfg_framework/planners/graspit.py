@@ -8,7 +8,9 @@ contacts* on the palmar pads (the hand's pad and tip anchors with the surface no
 distance to the object (cm) plus the misalignment 1 - cos between the pad's normal and the object's
 inward normal, with collisions (penetration, cm) penalised, as GraspIt! rejects colliding states.
 Annealing: geometric cooling, Gaussian neighbours shrinking with the temperature, Metropolis
-acceptance; several chains as one batch. Each final state is then auto-grasped (every finger closes
+acceptance; several chains as one batch; the state in float64, the energies in float32 (1.35x
+faster; a rounding of 1e-7 flips a Metropolis decision only when the draw lands within it: on the
+quick benchmark's ten Allegro objects all 200 chains end in the same states as with float64 energies). Each final state is then auto-grasped (every finger closes
 until it touches the object, kinematically, as GraspIt!'s autoGrasp), and the grasps are ranked by
 eps-quality (the "quality" of GraspIt!'s potential-quality energy), then by energy. Starts: palm on
 a sphere around the object, approaching its centre, random roll. Nothing of the demonstration is used.
@@ -47,6 +49,9 @@ class AnnealConfig:
     standoff: float = 0.04  # m beyond the object's bounding radius at the start
     object_points: int = 384
     close_levels: int = 24
+    #: dtype of the energy evaluations ("float32" or "float64"). The state (palm pose, posture) and
+    #: the Metropolis test stay float64, so rotations do not drift.
+    energy_dtype: str = "float32"
 
 
 def finger_groups(model: HandModel) -> dict[str, np.ndarray]:
@@ -148,7 +153,9 @@ class GraspItPlanner(Planner):
         q_closed = model.clamp(model.named_pose("closed", dt))
         groups = finger_groups(model)
         thumb_mask = groups.get("thumb", np.zeros(model.doa, bool))
-        vc = virtual_contacts(model)
+        ed = {"float32": torch.float32, "float64": torch.float64}[cfg.energy_dtype]
+        vc = tuple(v.to(ed) if v.is_floating_point() else v for v in virtual_contacts(model))
+        P_e = P.to(ed)
         C = chains
         # starts: palm +z (approach) towards the centre from a random direction, random roll
         u = torch.randn(C, 3, generator=gen, dtype=dt)
@@ -167,8 +174,12 @@ class GraspItPlanner(Planner):
             W[:, :3, :3], W[:, :3, 3] = R, t
             return W
 
+        def energy(a, R, t):
+            q = self._posture(model, a, q_open, q_closed, thumb_mask)
+            return self.energies(model, obj_sdf, P_e, q.to(ed), pose(R, t).to(ed), vc).to(dt)
+
         with torch.no_grad():
-            E = self.energies(model, obj_sdf, P, self._posture(model, a, q_open, q_closed, thumb_mask), pose(R, t), vc)
+            E = energy(a, R, t)
             for k in range(cfg.iterations):
                 frac = k / max(cfg.iterations - 1, 1)
                 T = cfg.t_start * (cfg.t_end / cfg.t_start) ** frac
@@ -176,8 +187,7 @@ class GraspItPlanner(Planner):
                 t_new = t + torch.randn(C, 3, generator=gen, dtype=dt) * cfg.step_position * s
                 R_new = R @ axis_angle_to_matrix(torch.randn(C, 3, generator=gen, dtype=dt) * cfg.step_rotation * s)
                 a_new = (a + torch.randn(C, 2, generator=gen, dtype=dt) * cfg.step_posture * s).clamp(0, 1)
-                E_new = self.energies(model, obj_sdf, P, self._posture(model, a_new, q_open, q_closed, thumb_mask),
-                                      pose(R_new, t_new), vc)
+                E_new = energy(a_new, R_new, t_new)
                 accept = (E_new < E) | (torch.rand(C, generator=gen, dtype=dt) < torch.exp(-(E_new - E) / T))
                 t = torch.where(accept[:, None], t_new, t)
                 R = torch.where(accept[:, None, None], R_new, R)

@@ -159,9 +159,15 @@ def test_graspit_annealing_lowers_the_energy_and_autograsp_makes_contact():
     class Long(GraspItPlanner):
         anneal = AnnealConfig(iterations=300)
 
+    class LongFloat64(GraspItPlanner):
+        anneal = AnnealConfig(iterations=300, energy_dtype="float64")
+
     _, _, e0 = Short(syn.cfg).sample(problem, 6, seed=0)
     q, W, e1 = Long(syn.cfg).sample(problem, 6, seed=0)
     assert float(e1.mean()) < float(e0.mean())
+    # float32 energies, float64 state: the chains accept what float64 energies accept
+    q64, W64, e64 = LongFloat64(syn.cfg).sample(problem, 6, seed=0)
+    assert torch.equal(q, q64) and torch.equal(W, W64) and torch.allclose(e1, e64, rtol=1e-5)
     T = syn.model.forward_kinematics(q, W)
     pts, _ = syn.model.surface_points(T)
     d = target.sdf(pts)  # (C, P)

@@ -209,3 +209,27 @@ def test_signed_distance_through_the_nearest_shape_has_the_min_over_shapes_value
     assert torch.allclose(nearest, full, atol=1e-7)
     for a, b in zip(g_near, g_full):
         assert torch.allclose(a, b, rtol=1e-4, atol=1e-6 * float(b.abs().max()))
+
+
+def test_nearest_shape_and_distance_searched_in_blocks_of_rows_equal_one_search(monkeypatch):
+    """Without autograd the hand's distance and each point's nearest shape are searched a block of
+    rows (or of a row's points) at a time on a CPU: blocks of one and of four rows and of part of a
+    row give exactly what all rows at once give, also with a batch of one on either side."""
+    import dexfg_framework.geometry.distance as distance
+
+    model = hand_model("allegro")
+    gen = torch.Generator().manual_seed(0)
+    lo, hi = model.limits(torch.float32)
+    T = model.forward_kinematics(lo + (hi - lo) * torch.rand(6, model.doa, generator=gen))
+    x = (torch.rand(6, 300, 3, generator=gen) - 0.5) * 0.3
+    with torch.no_grad():
+        full = model.shape_signed_distance(T, x)
+        one = model.shape_signed_distance(T, x[:1])
+    per_row = 300 * len(model.shape_links) * 3
+    for budget in (per_row, 4 * per_row, per_row // 7):  # blocks of 1 and 4 rows, and of 43 points of a row
+        monkeypatch.setattr(distance, "CPU_SEARCH_ENTRIES", budget)
+        with torch.no_grad():
+            assert torch.equal(model.nearest_shape(T, x), full.argmin(-1))
+            assert torch.equal(model.signed_distance(T, x), full.min(-1).values)
+            assert torch.equal(model.signed_distance(T, x[:1]), one.min(-1).values)
+            assert torch.equal(model.nearest_shape(T[:1], x), model.shape_signed_distance(T[:1], x).argmin(-1))

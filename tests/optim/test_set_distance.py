@@ -47,3 +47,23 @@ def test_coverage_is_the_mean_distance_from_each_region_sample_to_its_own_segmen
     # only segment 0 is pulled: its first sample towards (0, 0.01, 0), its second towards the other two
     assert hand.grad[0, 1].abs().sum() == 0 and hand.grad[0, 0].abs().sum() > 0
     assert _coverage(hand, reg, torch.zeros_like(same)).item() == 0.0
+
+
+def test_set_distance_searched_in_blocks_of_rows_equals_one_search(monkeypatch):
+    """The CPU search takes a cache-sized block of rows at a time: with blocks of one and of two
+    rows (a last block shorter) the same pairs, values and gradients as one block of all rows."""
+    import dexfg_framework.geometry.distance as distance
+
+    g = torch.Generator().manual_seed(1)
+    a = torch.randn(5, 4, 9, 3, generator=g, requires_grad=True)
+    b = torch.randn(5, 3, 11, 3, generator=g, requires_grad=True)
+    ref = _reference(a, b)
+    whole = set_distance(a, b)
+    g_whole = torch.autograd.grad(whole.sum(), (a, b))
+    for rows in (1, 2):
+        monkeypatch.setattr(distance, "CPU_SEARCH_ENTRIES", rows * 4 * 9 * 3 * 11)
+        assert distance.rows_per_chunk(a.device, 4 * 9 * 3 * 11) == rows
+        out = set_distance(a, b)
+        assert torch.equal(out, whole) and torch.allclose(out, ref, atol=1e-5)
+        for got, want in zip(torch.autograd.grad(out.sum(), (a, b)), g_whole):
+            assert torch.equal(got, want)
