@@ -31,12 +31,25 @@ def _grid_shape(lo, hi, voxel: float) -> tuple[np.ndarray, np.ndarray]:
     return lo, n
 
 
-def _voxel_chunks(lo, hi, voxel: float, chunk: int) -> Iterator[np.ndarray]:
-    """The centres of :func:`voxel_centres`, (m <= chunk, 3) at a time."""
+def _voxel_chunks(lo, hi, voxel: float, chunk: int, boxes: np.ndarray | None = None) -> Iterator[np.ndarray]:
+    """The centres of :func:`voxel_centres`, (m <= chunk, 3) at a time, in its order; with ``boxes``
+    ((K, 2, 3) [lo, hi] each), only those inside at least one box (each box grown by a voxel)."""
     lo, n = _grid_shape(lo, hi, voxel)
-    total = int(np.prod(n))
+    if boxes is None:
+        flat = None
+        total = int(np.prod(n))
+    else:
+        inside = np.zeros(n, dtype=bool)
+        # centre i + 0.5 voxels from lo: the index ranges of each box, one voxel wider (conservative)
+        first = np.clip(np.floor((boxes[:, 0] - lo) / voxel - 0.5).astype(np.int64) - 1, 0, n)
+        last = np.clip(np.ceil((boxes[:, 1] - lo) / voxel - 0.5).astype(np.int64) + 2, 0, n)
+        for a, b in zip(first, last):
+            inside[a[0]:b[0], a[1]:b[1], a[2]:b[2]] = True
+        flat = np.flatnonzero(inside)
+        total = len(flat)
     for start in range(0, total, max(int(chunk), 1)):
-        idx = np.stack(np.unravel_index(np.arange(start, min(start + chunk, total)), n), -1)
+        which = np.arange(start, min(start + chunk, total)) if flat is None else flat[start:start + chunk]
+        idx = np.stack(np.unravel_index(which, n), -1)
         yield lo + (idx + 0.5) * voxel
 
 
@@ -52,7 +65,7 @@ def voxel_centres(lo, hi, voxel: float) -> np.ndarray:
 
 
 def overlap_volume(sdf_a: Callable[[np.ndarray], np.ndarray], sdf_b: Callable[[np.ndarray], np.ndarray],
-                   lo, hi, voxel: float = 0.0025, chunk: int = 200_000) -> float:
+                   lo, hi, voxel: float = 0.0025, chunk: int = 200_000, boxes_a: np.ndarray | None = None) -> float:
     """Volume inside both of two bodies, m^3, by voxel counting over [lo, hi].
 
     Args:
@@ -61,12 +74,14 @@ def overlap_volume(sdf_a: Callable[[np.ndarray], np.ndarray], sdf_b: Callable[[n
         lo, hi: (3,) the box to count over, metres.
         voxel: cube edge, metres.
         chunk: voxels per evaluation (bounds memory).
+        boxes_a: optional (K, 2, 3) boxes [lo, hi] that hold every point inside ``a`` (e.g.
+            :meth:`HandModel.shape_bounds`): voxels outside all of them are not asked about.
 
     Returns:
         ``#{centres with sdf_a < 0 and sdf_b < 0} * voxel^3``.
     """
     count = 0
-    for x in _voxel_chunks(lo, hi, voxel, chunk):
+    for x in _voxel_chunks(lo, hi, voxel, chunk, boxes_a):
         ina = np.asarray(sdf_a(x)).reshape(-1) < 0
         if ina.any():
             count += int((np.asarray(sdf_b(x[ina])).reshape(-1) < 0).sum())
@@ -113,7 +128,8 @@ def hand_object_penetration(model: HandModel, q, wrist, obj: ObjectMesh, voxel: 
     hi = np.minimum(obj.mesh.bounds[1], p.max(0))
     volume = 0.0
     if (hi > lo).all():
-        volume = overlap_volume(_hand_sdf(model, T), obj.signed_distance_exact, lo, hi, voxel, chunk=_HAND_CHUNK)
+        volume = overlap_volume(_hand_sdf(model, T), obj.signed_distance_exact, lo, hi, voxel, chunk=_HAND_CHUNK,
+                                boxes_a=model.shape_bounds(T)[0].numpy())
     return {"depth_cm": 100.0 * depth, "volume_cm3": 1e6 * volume}
 
 
@@ -138,7 +154,13 @@ def self_penetration(model: HandModel, q, wrist=None, voxel: float = 0.0025) -> 
     depth = float(pen.max()) if pen.size else 0.0
     allowed_f = allowed.astype(np.float64)
     count = 0
-    for x in _voxel_chunks(pts.numpy().min(0), pts.numpy().max(0), voxel, _HAND_CHUNK):
+    boxes = model.shape_bounds(T)[0].numpy()
+    for x in _voxel_chunks(pts.numpy().min(0), pts.numpy().max(0), voxel, _HAND_CHUNK, boxes):
+        # only voxels inside the hand (its nearest shape's distance < 0, the cheaper query) can be
+        # inside two links: the others are left out of the per-link query, the count unchanged
+        x = x[_hand_sdf(model, T)(x) < 0]
+        if not len(x):
+            continue
         inside = sdf(x) < 0  # (m, L)
         # a voxel counts if some link it is in has an allowed partner it is also in
         partner = (inside.astype(np.float64) @ allowed_f) > 0

@@ -58,6 +58,24 @@ def _primitive_sdf(kind: str, p: Tensor, params: Tensor) -> Tensor:
     raise ValueError(f"not a primitive shape kind: {kind!r}")
 
 
+def _local_box(shape: CollisionShape) -> np.ndarray:
+    """(2, 3) [lo, hi] in the shape's frame holding every point of negative signed distance to it
+    (a mesh's: its bounds grown by its grid's interpolation error)."""
+    p = np.asarray(shape.params, dtype=np.float64)
+    if shape.kind == "box":
+        half = p
+    elif shape.kind == "sphere":
+        half = np.full(3, p[0])
+    elif shape.kind == "capsule":
+        half = np.array([p[0], p[0], p[1] + p[0]])
+    elif shape.kind == "cylinder":
+        half = np.array([p[0], p[0], p[1]])
+    else:
+        b = np.asarray(shape.mesh.bounds, dtype=np.float64)
+        return np.stack([b[0] - shape.sdf_error, b[1] + shape.sdf_error])
+    return np.stack([-half, half])
+
+
 class HandModel:
     """A differentiable hand built from a :class:`HandDescription`.
 
@@ -192,6 +210,7 @@ class HandModel:
         self._shape_link = np.array([self._link_index[s.link] for s in ordered], dtype=np.int64)
         self._shape_T = np.stack([s.T_link_shape for s in ordered]) if ordered else np.zeros((0, 4, 4))
         self._shape_params = [s.params for s in ordered]
+        self._shape_box = np.array([_local_box(s) for s in ordered]).reshape(-1, 2, 3)
         self._mesh_grids = sdf_fn.SDFGridStack([s.grid for s in ordered if s.kind == "mesh" and s.grid is not None])
         self._self_mask = self._self_collision_mask(len(ordered))
 
@@ -243,6 +262,7 @@ class HandModel:
                 "anchor_link": T(self._anchor_link, torch.long), "anchor_xyz": T(self._anchor_xyz),
                 "kp_link": T(self._kp_link, torch.long), "kp_xyz": T(self._kp_xyz),
                 "shape_link": T(self._shape_link, torch.long), "shape_T": T(self._shape_T),
+                "shape_box": T(self._shape_box),
                 "self_idx": T(self._self_point_index, torch.long), "self_mask": T(self._self_mask, torch.bool),
             }
             for kind, (s, e) in self._kind_slices.items():
@@ -415,6 +435,17 @@ class HandModel:
             out.append(self._mesh_grids(p) if kind == "mesh" else _primitive_sdf(kind, p, c[f"params_{kind}"]))
         return torch.cat(out, -1)
 
+    def shape_bounds(self, T_world_link: Tensor) -> Tensor:
+        """(B, S, 2, 3) world axis-aligned boxes [lo, hi], one per collision shape (in
+        :meth:`shape_signed_distance`'s order), each holding every point of negative distance to its
+        shape: a point outside all of them is outside the hand."""
+        c = self._t(T_world_link.dtype, T_world_link.device)
+        T = T_world_link[:, c["shape_link"]] @ c["shape_T"]  # (B, S, 4, 4)
+        box = c["shape_box"]  # (S, 2, 3) in each shape's frame
+        centre = (T[..., :3, :3] @ box.mean(1)[..., None])[..., 0] + T[..., :3, 3]
+        half = (T[..., :3, :3].abs() @ ((box[:, 1] - box[:, 0]) / 2)[..., None])[..., 0]
+        return torch.stack([centre - half, centre + half], -2)
+
     @property
     def shape_links(self) -> list[str]:
         """Link of each shape, in the order of :meth:`shape_signed_distance`'s last axis."""
@@ -428,12 +459,14 @@ class HandModel:
         if not per_link and torch.is_grad_enabled() and (T_world_link.requires_grad or x.requires_grad) \
                 and self._kind_slices["mesh"][1] == self._kind_slices["mesh"][0]:
             return self._nearest_shape_distance(T_world_link, x)
-        if not per_link:
-            if torch.is_grad_enabled() and (T_world_link.requires_grad or x.requires_grad):
-                return self.shape_signed_distance(T_world_link, x).min(-1).values
-            return self._rows_in_blocks(lambda T, p: self.shape_signed_distance(T, p).min(-1).values, T_world_link, x)
-        d = self.shape_signed_distance(T_world_link, x)
-        c = self._t(x.dtype, x.device)
+        reduce = self._per_link_min if per_link else (lambda d: d.min(-1).values)
+        if torch.is_grad_enabled() and (T_world_link.requires_grad or x.requires_grad):
+            return reduce(self.shape_signed_distance(T_world_link, x))
+        return self._rows_in_blocks(lambda T, p: reduce(self.shape_signed_distance(T, p)), T_world_link, x)
+
+    def _per_link_min(self, d: Tensor) -> Tensor:
+        """(B, N, S) distances to every shape -> (B, N, L) to every link (+inf: no geometry)."""
+        c = self._t(d.dtype, d.device)
         out = torch.full((*d.shape[:2], len(self.link_names)), float("inf"), dtype=d.dtype, device=d.device)
         idx = c["shape_link"].expand(*d.shape[:2], -1)
         return out.scatter_reduce(2, idx, d, reduce="amin", include_self=True)
@@ -445,7 +478,7 @@ class HandModel:
         return self._rows_in_blocks(lambda T, p: self.shape_signed_distance(T, p).argmin(-1), T_world_link, x)
 
     def _rows_in_blocks(self, fn, T_world_link: Tensor, x: Tensor) -> Tensor:
-        """``fn(T, x)`` -> (b, n) over blocks of rows and, where one row is larger, of its points
+        """``fn(T, x)`` -> (b, n, ...) over blocks of rows and, where one row is larger, of its points
         (each block's (b, n, S, 3) local coordinates fit the cache on a CPU; one block on a GPU),
         without autograd; a batch of 1 on either side broadcasts."""
         B, N = max(T_world_link.shape[0], x.shape[0]), x.shape[1]

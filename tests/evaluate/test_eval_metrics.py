@@ -161,6 +161,40 @@ def test_self_penetration_of_the_shadow_hand():
     assert flexed == {"depth_cm": 0.0, "volume_cm3": 0.0}
 
 
+def test_penetration_volumes_culled_by_the_shape_boxes_equal_the_full_voxel_count():
+    """The volume counts ask the hand's SDF only about voxels in some collision shape's box, and the
+    self-penetration's per-link query only about voxels inside the hand: the same counts as every
+    voxel of the box asked (Shadow thumb curled into the index, and Allegro closed on a mug)."""
+    import dexfg_framework.evaluate.penetration as pen
+
+    def full_self_volume(model, q, W, voxel=0.0025):
+        T, pts = pen._posed(model, q, W)
+        allowed = model.link_collision_allowed()
+        count = 0
+        for x in pen._voxel_chunks(pts.numpy().min(0), pts.numpy().max(0), voxel, pen._HAND_CHUNK):
+            inside = pen._hand_sdf(model, T, per_link=True)(x) < 0
+            count += int((inside & ((inside.astype(np.float64) @ allowed) > 0)).any(1).sum())
+        return 1e6 * count * voxel ** 3
+
+    shadow = hand_model("shadow")
+    W = torch.eye(4, dtype=torch.float64)[None]
+    q = shadow.actuated_from_dict(dict(THJ5=0.5, THJ4=1.22, THJ2=0.3, THJ1=0.8, FFJ3=1.4, FFJ2=1.0), torch.float64)
+    got = self_penetration(shadow, q, W)["volume_cm3"]
+    assert got > 0 and got == full_self_volume(shadow, q, W)
+
+    allegro = hand_model("allegro")
+    obj = get_registry(load_entrypoints=False).category("mug").instance(0)
+    q = allegro.named_pose("closed", torch.float64)
+    W = torch.eye(4, dtype=torch.float64)[None].clone()
+    W[0, :3, 3] = torch.as_tensor(obj.mesh.bounds.mean(0)) + torch.tensor([0.0, 0.0, 0.03], dtype=torch.float64)
+    T, p = pen._posed(allegro, q, W)
+    lo, hi = np.maximum(obj.mesh.bounds[0], p.numpy().min(0)), np.minimum(obj.mesh.bounds[1], p.numpy().max(0))
+    culled = overlap_volume(pen._hand_sdf(allegro, T), obj.signed_distance_exact, lo, hi, 0.0025,
+                            boxes_a=allegro.shape_bounds(T)[0].numpy())
+    assert culled > 0 and culled == overlap_volume(pen._hand_sdf(allegro, T), obj.signed_distance_exact, lo, hi, 0.0025)
+    assert hand_object_penetration(allegro, q, W, obj)["volume_cm3"] == pytest.approx(1e6 * culled, rel=1e-12)
+
+
 # ---------------------------------------------------------------- published eps variants
 
 def test_graspit_l1_and_linf_of_frictionless_face_contacts_by_hand():

@@ -233,3 +233,23 @@ def test_nearest_shape_and_distance_searched_in_blocks_of_rows_equal_one_search(
             assert torch.equal(model.signed_distance(T, x), full.min(-1).values)
             assert torch.equal(model.signed_distance(T, x[:1]), one.min(-1).values)
             assert torch.equal(model.nearest_shape(T[:1], x), model.shape_signed_distance(T[:1], x).argmin(-1))
+
+
+@pytest.mark.parametrize("hand", ["allegro", "shadow", "schunk_svh", "barrett", "parallel_gripper", "hit_dlr_ii"])
+def test_shape_bounds_hold_every_point_inside_their_shape(hand):
+    """HandModel.shape_bounds: each collision shape's world box holds every point of negative
+    distance to that shape (posed hands, points filling the hand's surroundings), and is tight
+    enough to matter (a box is not the whole hand's)."""
+    model = hand_model(hand)
+    gen = torch.Generator().manual_seed(0)
+    lo, hi = model.limits(torch.float64)
+    q = lo + (hi - lo) * torch.rand(3, model.doa, generator=gen, dtype=torch.float64)
+    T = model.forward_kinematics(q)
+    pts, _ = model.surface_points(T)
+    x = pts + 0.01 * torch.randn(pts.shape, generator=gen, dtype=torch.float64)  # near and inside the hand
+    d = model.shape_signed_distance(T, x)  # (B, N, S)
+    box = model.shape_bounds(T)  # (B, S, 2, 3)
+    within = ((x[:, :, None] >= box[:, None, :, 0] - 1e-12) & (x[:, :, None] <= box[:, None, :, 1] + 1e-12)).all(-1)
+    assert (d < 0).any()
+    assert not ((d < 0) & ~within).any()
+    assert within.float().mean() < 0.5
