@@ -12,6 +12,9 @@ cached on disk), static or free.
 """
 from __future__ import annotations
 
+import copy
+import hashlib
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 from xml.sax.saxutils import quoteattr
@@ -27,6 +30,10 @@ if TYPE_CHECKING:
 
 HAND_DENSITY = 1000.0  # kg/m^3, for inertia from the geoms
 OBJECT_MASS = 0.2  # kg, spread over the pieces by volume
+#: scenes compiled in this process, by everything their XML is made of (a protocol compiles the
+#: same scene for every grasp of an object: 50 ms of a 0.5 s SR test); most recent last
+_SCENES: OrderedDict = OrderedDict()
+_SCENES_KEPT = 8
 
 
 def _fmt(v) -> str:
@@ -69,7 +76,7 @@ def convex_pieces(mesh, max_hulls: int = 64, resolution: int = 400_000) -> list[
     return [(z[f"v{i}"], z[f"f{i}"]) for i in range(int(z["n"])) if _solid(z[f"v{i}"])]
 
 
-@dataclass
+@dataclass(frozen=True)
 class SceneIndex:
     """Where the hand and object live in a compiled MjModel."""
 
@@ -171,10 +178,28 @@ def build_scene(model: HandModel, obj: ObjectMesh, object_free: bool = False, gr
     through it: grasps are evaluated without the arm and its motion planning). The hand's bodies
     are gravity-compensated (an arm would hold them); the object is not.
     """
+    hand = hand_mjcf(model)
+    fr = model.spec.mujoco.friction if friction is None else (friction, 0.005, 0.0001)
+    mesh = hashlib.sha256(np.ascontiguousarray(obj.mesh.vertices, dtype=np.float64).tobytes()
+                          + np.ascontiguousarray(obj.mesh.faces, dtype=np.int64).tobytes()).hexdigest()
+    key = repr((hand, mesh, object_free, gravity, timestep, tuple(fr), object_mass, table_z,
+                model.joint_names, model.actuated_joint_names))
+    if key in _SCENES:
+        _SCENES.move_to_end(key)
+    else:
+        _SCENES[key] = _compile_scene(model, obj, hand, fr, object_free, gravity, timestep, object_mass, table_z)
+        while len(_SCENES) > _SCENES_KEPT:
+            _SCENES.popitem(last=False)
+    m, idx = _SCENES[key]
+    return copy.copy(m), idx  # a copy: a caller may change its model
+
+
+def _compile_scene(model: HandModel, obj: ObjectMesh, hand: tuple, fr, object_free: bool, gravity: bool,
+                   timestep: float, object_mass: float, table_z: float | None):
+    """:func:`build_scene`'s work: the scene's XML compiled, and its index."""
     import mujoco  # lazy: MuJoCo, only when simulating
 
-    assets, hand_body, equality, tail = hand_mjcf(model)
-    fr = model.spec.mujoco.friction if friction is None else (friction, 0.005, 0.0001)
+    assets, hand_body, equality, tail = hand
     pieces = convex_pieces(obj.mesh)
     vols = []
     for v, f in pieces:

@@ -2,6 +2,8 @@
 (mujoco_menagerie's bar): every hand on the mug, and the Allegro hand on every category."""
 from __future__ import annotations
 
+from dataclasses import replace
+
 import mujoco
 import numpy as np
 import pytest
@@ -54,3 +56,27 @@ def test_every_category_steps_without_mujoco_warnings(category):
 
 def test_the_check_sees_a_mujoco_warning():
     assert any("BADCTRL" in w for w in _step_and_collect("allegro", "mug", steps=5, bad_control=True))
+
+
+def test_a_scene_is_compiled_once_per_inputs_and_handed_out_as_a_copy():
+    """build_scene keeps the scenes it compiled (a protocol asks for one per grasp of an object):
+    the same inputs give the same model, as a copy (changing one leaves the next as compiled),
+    and any changed input (here the object's mass or a moved mesh) compiles anew."""
+    import dexfg_framework.sim.scene as scene
+
+    model = REGISTRY.hand_model("allegro")
+    obj = REGISTRY.category("mug").template.scaled(model.spec.object_scale)
+    scene._SCENES.clear()
+    m1, idx1 = build_scene(model, obj, object_free=True, gravity=True, object_mass=0.3)
+    fresh = m1.body_mass.copy()
+    m1.body_mass[:] = 0.0
+    m2, idx2 = build_scene(model, obj, object_free=True, gravity=True, object_mass=0.3)
+    assert len(scene._SCENES) == 1 and m2 is not m1 and idx2 is idx1
+    assert np.array_equal(m2.body_mass, fresh)
+    heavy, _ = build_scene(model, obj, object_free=True, gravity=True, object_mass=0.6)
+    assert len(scene._SCENES) == 2
+    assert heavy.body_mass[idx1.object_body] == pytest.approx(2 * fresh[idx1.object_body], rel=1e-5)
+    moved = obj.mesh.copy()
+    moved.apply_translation([0.01, 0.0, 0.0])
+    shifted, _ = build_scene(model, replace(obj, mesh=moved), object_free=True, gravity=True, object_mass=0.3)
+    assert len(scene._SCENES) == 3 and not np.array_equal(shifted.geom_pos, m2.geom_pos)
