@@ -33,24 +33,33 @@ def _grid_shape(lo, hi, voxel: float) -> tuple[np.ndarray, np.ndarray]:
 
 def _voxel_chunks(lo, hi, voxel: float, chunk: int, boxes: np.ndarray | None = None) -> Iterator[np.ndarray]:
     """The centres of :func:`voxel_centres`, (m <= chunk, 3) at a time, in its order; with ``boxes``
-    ((K, 2, 3) [lo, hi] each), only those inside at least one box (each box grown by a voxel)."""
+    ((K, 2, 3) [lo, hi] each), only those inside at least one box (each box grown by a voxel), found
+    a slab of at most ``chunk`` voxels at a time (memory stays O(chunk) for fine voxels)."""
     lo, n = _grid_shape(lo, hi, voxel)
+    chunk = max(int(chunk), 1)
+
+    def centres(flat: np.ndarray) -> np.ndarray:
+        return lo + (np.stack(np.unravel_index(flat, n), -1) + 0.5) * voxel
+
     if boxes is None:
-        flat = None
         total = int(np.prod(n))
-    else:
-        inside = np.zeros(n, dtype=bool)
-        # centre i + 0.5 voxels from lo: the index ranges of each box, one voxel wider (conservative)
-        first = np.clip(np.floor((boxes[:, 0] - lo) / voxel - 0.5).astype(np.int64) - 1, 0, n)
-        last = np.clip(np.ceil((boxes[:, 1] - lo) / voxel - 0.5).astype(np.int64) + 2, 0, n)
+        for start in range(0, total, chunk):
+            yield centres(np.arange(start, min(start + chunk, total)))
+        return
+    # centre i sits at lo + (i + 0.5) voxel: each box's index ranges, one voxel wider (conservative)
+    first = np.clip(np.floor((boxes[:, 0] - lo) / voxel - 0.5).astype(np.int64) - 1, 0, n)
+    last = np.clip(np.ceil((boxes[:, 1] - lo) / voxel - 0.5).astype(np.int64) + 2, 0, n)
+    plane = int(n[1] * n[2])
+    slab = max(1, chunk // max(plane, 1))
+    for x0 in range(0, int(n[0]), slab):
+        x1 = min(x0 + slab, int(n[0]))
+        inside = np.zeros((x1 - x0, n[1], n[2]), dtype=bool)
         for a, b in zip(first, last):
-            inside[a[0]:b[0], a[1]:b[1], a[2]:b[2]] = True
-        flat = np.flatnonzero(inside)
-        total = len(flat)
-    for start in range(0, total, max(int(chunk), 1)):
-        which = np.arange(start, min(start + chunk, total)) if flat is None else flat[start:start + chunk]
-        idx = np.stack(np.unravel_index(which, n), -1)
-        yield lo + (idx + 0.5) * voxel
+            if a[0] < x1 and b[0] > x0:
+                inside[max(a[0], x0) - x0:min(b[0], x1) - x0, a[1]:b[1], a[2]:b[2]] = True
+        flat = np.flatnonzero(inside) + x0 * plane
+        for start in range(0, len(flat), chunk):
+            yield centres(flat[start:start + chunk])
 
 
 def voxel_centres(lo, hi, voxel: float) -> np.ndarray:
@@ -156,8 +165,8 @@ def self_penetration(model: HandModel, q, wrist=None, voxel: float = 0.0025) -> 
     count = 0
     boxes = model.shape_bounds(T)[0].numpy()
     for x in _voxel_chunks(pts.numpy().min(0), pts.numpy().max(0), voxel, _HAND_CHUNK, boxes):
-        # only voxels inside the hand (its nearest shape's distance < 0, the cheaper query) can be
-        # inside two links: the others are left out of the per-link query, the count unchanged
+        # only voxels inside the hand (the min over its shapes < 0, without the per-link scatter) can
+        # be inside two links: the others are left out of the per-link query, the count unchanged
         x = x[_hand_sdf(model, T)(x) < 0]
         if not len(x):
             continue

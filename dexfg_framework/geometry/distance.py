@@ -33,20 +33,24 @@ def set_distance(a: Tensor, b: Tensor) -> Tensor:
     the backward of ``amin`` over the full matrix (an equality mask and a sum over all S Ka R Kb
     entries) cost several times the forward in the optimiser's step. At an exact tie the gradient goes
     to one of the tied pairs (``amin`` splits it among them). The search compares squared distances
-    (``|a|^2 + |b|^2 - 2 a.b``, as ``cdist`` computes them), a cache-sized block of rows at a time.
+    (``|a|^2 + |b|^2 - 2 a.b``, rounded otherwise than ``cdist``'s, so a near-tie within that
+    rounding may pick the other pair), a cache-sized block of rows at a time.
     """
     B, S, Ka, _ = a.shape
     R, Kb = b.shape[1], b.shape[2]
+    if B == 0 or S == 0 or R == 0:
+        return a.new_zeros(B, S, R)
     with torch.no_grad():
         rows = even_blocks(B, rows_per_chunk(a.device, S * Ka * R * Kb))
         a_parts, b_parts = [], []
         for s in range(0, B, rows):
-            pa = a[s:s + rows].reshape(-1, S * Ka, 3)
-            pb = b[s:s + rows].reshape(-1, R * Kb, 3)
+            n = min(rows, B - s)
+            pa = a[s:s + rows].reshape(n, S * Ka, 3)
+            pb = b[s:s + rows].reshape(n, R * Kb, 3)
             # |b|^2 - 2 a.b, then the min over each b set, then |a|^2 (constant along b) added
             d2 = torch.baddbmm((pb * pb).sum(-1)[:, None], pa, pb.transpose(1, 2), alpha=-2)
-            d_b, j_b = d2.reshape(-1, S, Ka, R, Kb).min(dim=4)  # closest point of each b set to each a point
-            j_a = (d_b + (pa * pa).sum(-1).reshape(-1, S, Ka, 1)).argmin(dim=2)  # (b, S, R): the a point
+            d_b, j_b = d2.reshape(n, S, Ka, R, Kb).min(dim=4)  # closest point of each b set to each a point
+            j_a = (d_b + (pa * pa).sum(-1).reshape(n, S, Ka, 1)).argmin(dim=2)  # (b, S, R): the a point
             a_parts.append(j_a)
             b_parts.append(j_b.gather(2, j_a[:, :, None]).squeeze(2))  # (b, S, R): its b point
         i_a, i_b = torch.cat(a_parts), torch.cat(b_parts)

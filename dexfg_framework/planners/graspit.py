@@ -9,8 +9,9 @@ distance to the object (cm) plus the misalignment 1 - cos between the pad's norm
 inward normal, with collisions (penetration, cm) penalised, as GraspIt! rejects colliding states.
 Annealing: geometric cooling, Gaussian neighbours shrinking with the temperature, Metropolis
 acceptance; several chains as one batch; the state in float64, the energies in float32 (1.35x
-faster; a rounding of 1e-7 flips a Metropolis decision only when the draw lands within it: on the
-quick benchmark's ten Allegro objects all 200 chains end in the same states as with float64 energies). Each final state is then auto-grasped (every finger closes
+faster; the final states' energies recomputed in float64). Not exact: a float32 energy error flips
+a Metropolis decision when the draw lands within it, and the chain goes elsewhere; observed on the
+quick benchmark's ten Allegro objects, all 200 chains ended in the same states as with float64. Each final state is then auto-grasped (every finger closes
 until it touches the object, kinematically, as GraspIt!'s autoGrasp), and the grasps are ranked by
 eps-quality (the "quality" of GraspIt!'s potential-quality energy), then by energy. Starts: palm on
 a sphere around the object, approaching its centre, random roll. Nothing of the demonstration is used.
@@ -194,6 +195,9 @@ class GraspItPlanner(Planner):
                 a = torch.where(accept[:, None], a_new, a)
                 E = torch.where(accept, E_new, E)
             W = pose(R, t)
+            if ed != dt:  # the energies returned (ranking ties, records) in the state's precision
+                E = self.energies(model, obj_sdf, P, self._posture(model, a, q_open, q_closed, thumb_mask), W,
+                                  virtual_contacts(model))
             q = self.autograsp(model, obj_sdf, self._posture(model, a, q_open, q_closed, thumb_mask), W, q_closed)
         return q, W, E
 

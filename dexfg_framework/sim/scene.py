@@ -81,7 +81,7 @@ class SceneIndex:
     """Where the hand and object live in a compiled MjModel."""
 
     hand_joint_qpos: np.ndarray  # (J,) qpos address of each movable joint, model.joint_names order
-    actuator_joint: list[str]  # actuated joint of each actuator
+    actuator_joint: tuple[str, ...]  # actuated joint of each actuator
     mocap_id: int
     object_body: int
     object_qpos: int | None  # qpos address of the object's free joint (None: static)
@@ -182,8 +182,8 @@ def build_scene(model: HandModel, obj: ObjectMesh, object_free: bool = False, gr
     fr = model.spec.mujoco.friction if friction is None else (friction, 0.005, 0.0001)
     mesh = hashlib.sha256(np.ascontiguousarray(obj.mesh.vertices, dtype=np.float64).tobytes()
                           + np.ascontiguousarray(obj.mesh.faces, dtype=np.int64).tobytes()).hexdigest()
-    key = repr((hand, mesh, object_free, gravity, timestep, tuple(fr), object_mass, table_z,
-                model.joint_names, model.actuated_joint_names))
+    key = hashlib.sha256(repr((hand, mesh, object_free, gravity, timestep, tuple(fr), object_mass, table_z,
+                               model.joint_names, model.actuated_joint_names, HAND_DENSITY)).encode()).hexdigest()
     if key in _SCENES:
         _SCENES.move_to_end(key)
     else:
@@ -191,7 +191,7 @@ def build_scene(model: HandModel, obj: ObjectMesh, object_free: bool = False, gr
         while len(_SCENES) > _SCENES_KEPT:
             _SCENES.popitem(last=False)
     m, idx = _SCENES[key]
-    return copy.copy(m), idx  # a copy: a caller may change its model
+    return copy.copy(m), idx  # a copy: a caller may change its model (the index is read-only)
 
 
 def _compile_scene(model: HandModel, obj: ObjectMesh, hand: tuple, fr, object_free: bool, gravity: bool,
@@ -237,5 +237,7 @@ def _compile_scene(model: HandModel, obj: ObjectMesh, hand: tuple, fr, object_fr
     geom_body = m.geom_bodyid
     obj_geoms_ids = np.flatnonzero(geom_body == obj_body)
     hand_geoms_ids = np.array([g for g in range(m.ngeom) if geom_body[g] not in (obj_body, 0)])
-    return m, SceneIndex(jq, list(model.actuated_joint_names), int(mocap), int(obj_body), obj_q, int(root),
+    for a in (jq, hand_geoms_ids, obj_geoms_ids):
+        a.setflags(write=False)  # the index is shared by every copy of the kept scene
+    return m, SceneIndex(jq, tuple(model.actuated_joint_names), int(mocap), int(obj_body), obj_q, int(root),
                          hand_geoms_ids, obj_geoms_ids)

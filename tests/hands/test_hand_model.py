@@ -213,8 +213,8 @@ def test_signed_distance_through_the_nearest_shape_has_the_min_over_shapes_value
 
 def test_nearest_shape_and_distance_searched_in_blocks_of_rows_equal_one_search(monkeypatch):
     """Without autograd the hand's distance and each point's nearest shape are searched a block of
-    rows (or of a row's points) at a time on a CPU: blocks of one and of four rows and of part of a
-    row give exactly what all rows at once give, also with a batch of one on either side."""
+    rows (or of a row's points) at a time on a CPU: blocks of one and of three rows and of part of a
+    row give exactly what all rows at once give (per link too), also with a batch of one on either side."""
     import dexfg_framework.geometry.distance as distance
 
     model = hand_model("allegro")
@@ -226,11 +226,12 @@ def test_nearest_shape_and_distance_searched_in_blocks_of_rows_equal_one_search(
         full = model.shape_signed_distance(T, x)
         one = model.shape_signed_distance(T, x[:1])
     per_row = 300 * len(model.shape_links) * 3
-    for budget in (per_row, 4 * per_row, per_row // 7):  # blocks of 1 and 4 rows, and of 43 points of a row
+    for budget in (per_row, 4 * per_row, per_row // 7):  # blocks of 1 and 3 rows, and of 43 points of a row
         monkeypatch.setattr(distance, "CPU_SEARCH_ENTRIES", budget)
         with torch.no_grad():
             assert torch.equal(model.nearest_shape(T, x), full.argmin(-1))
             assert torch.equal(model.signed_distance(T, x), full.min(-1).values)
+            assert torch.equal(model.signed_distance(T, x, per_link=True), model._per_link_min(full))
             assert torch.equal(model.signed_distance(T, x[:1]), one.min(-1).values)
             assert torch.equal(model.nearest_shape(T[:1], x), model.shape_signed_distance(T[:1], x).argmin(-1))
 

@@ -67,3 +67,9 @@ def test_set_distance_searched_in_blocks_of_rows_equals_one_search(monkeypatch):
         assert torch.equal(out, whole) and torch.allclose(out, ref, atol=1e-5)
         for got, want in zip(torch.autograd.grad(out.sum(), (a, b)), g_whole):
             assert torch.equal(got, want)
+
+
+def test_set_distance_of_no_sets_is_empty():
+    a, b = torch.zeros(2, 0, 4, 3), torch.zeros(2, 3, 5, 3)
+    assert set_distance(a, b).shape == (2, 0, 3) and set_distance(b, a).shape == (2, 3, 0)
+    assert set_distance(torch.zeros(0, 2, 4, 3), torch.zeros(0, 3, 5, 3)).shape == (0, 2, 3)
