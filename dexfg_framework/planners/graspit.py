@@ -11,8 +11,9 @@ Annealing: geometric cooling, Gaussian neighbours shrinking with the temperature
 acceptance; several chains as one batch; the state in float64, the energies in float32 (1.35x
 faster; the final states' energies recomputed in float64). Not exact: a float32 energy error flips
 a Metropolis decision when the draw lands within it, and the chain goes elsewhere; observed on the
-quick benchmark's ten Allegro objects, all 200 chains ended in the same states as with float64. Each final state is then auto-grasped (every finger closes
-until it touches the object, kinematically, as GraspIt!'s autoGrasp), and the grasps are ranked by
+quick benchmark's ten Allegro objects, all 200 chains ended in the same states as with float64.
+Each final state is then auto-grasped (every finger closes until it touches the object,
+kinematically, as GraspIt!'s autoGrasp), and the grasps are ranked by
 eps-quality (the "quality" of GraspIt!'s potential-quality energy), then by energy. Starts: palm on
 a sphere around the object, approaching its centre, random roll. Nothing of the demonstration is used.
 """
