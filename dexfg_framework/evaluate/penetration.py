@@ -164,10 +164,11 @@ def self_penetration(model: HandModel, q, wrist=None, voxel: float = 0.0025) -> 
     allowed_f = allowed.astype(np.float64)
     count = 0
     boxes = model.shape_bounds(T)[0].numpy()
+    hand_sdf = _hand_sdf(model, T)
     for x in _voxel_chunks(pts.numpy().min(0), pts.numpy().max(0), voxel, _HAND_CHUNK, boxes):
         # only voxels inside the hand (the min over its shapes < 0, without the per-link scatter) can
         # be inside two links: the others are left out of the per-link query, the count unchanged
-        x = x[_hand_sdf(model, T)(x) < 0]
+        x = x[hand_sdf(x) < 0]
         if not len(x):
             continue
         inside = sdf(x) < 0  # (m, L)

@@ -418,7 +418,7 @@ class HandModel:
             :attr:`shape_links`.
         """
         c = self._t(x.dtype, x.device)
-        T_world_shape = T_world_link[:, c["shape_link"]] @ c["shape_T"]  # (B, S, 4, 4)
+        T_world_shape = self._shape_poses(T_world_link)  # (B, S, 4, 4)
         R = T_world_shape[..., :3, :3]
         t = T_world_shape[..., :3, 3]
         # local coordinates of every point in every shape frame, R^T (x - t), as x R - t R: one
@@ -435,12 +435,17 @@ class HandModel:
             out.append(self._mesh_grids(p) if kind == "mesh" else _primitive_sdf(kind, p, c[f"params_{kind}"]))
         return torch.cat(out, -1)
 
+    def _shape_poses(self, T_world_link: Tensor) -> Tensor:
+        """(B, L, 4, 4) link poses -> (B, S, 4, 4) world poses of the collision shapes."""
+        c = self._t(T_world_link.dtype, T_world_link.device)
+        return T_world_link[:, c["shape_link"]] @ c["shape_T"]
+
     def shape_bounds(self, T_world_link: Tensor) -> Tensor:
         """(B, S, 2, 3) world axis-aligned boxes [lo, hi], one per collision shape (in
         :meth:`shape_signed_distance`'s order), each holding every point of negative distance to its
         shape: a point outside all of them is outside the hand."""
         c = self._t(T_world_link.dtype, T_world_link.device)
-        T = T_world_link[:, c["shape_link"]] @ c["shape_T"]  # (B, S, 4, 4)
+        T = self._shape_poses(T_world_link)
         box = c["shape_box"]  # (S, 2, 3) in each shape's frame
         centre = (T[..., :3, :3] @ box.mean(1)[..., None])[..., 0] + T[..., :3, 3]
         half = (T[..., :3, :3].abs() @ ((box[:, 1] - box[:, 0]) / 2)[..., None])[..., 0]
@@ -456,11 +461,11 @@ class HandModel:
 
         Links without collision geometry get ``+inf`` in the per-link form.
         """
-        if not per_link and torch.is_grad_enabled() and (T_world_link.requires_grad or x.requires_grad) \
-                and self._kind_slices["mesh"][1] == self._kind_slices["mesh"][0]:
+        needs_grad = torch.is_grad_enabled() and (T_world_link.requires_grad or x.requires_grad)
+        if needs_grad and not per_link and self._kind_slices["mesh"][1] == self._kind_slices["mesh"][0]:
             return self._nearest_shape_distance(T_world_link, x)
         reduce = self._per_link_min if per_link else (lambda d: d.min(-1).values)
-        if torch.is_grad_enabled() and (T_world_link.requires_grad or x.requires_grad):
+        if needs_grad:
             return reduce(self.shape_signed_distance(T_world_link, x))
         return self._rows_in_blocks(lambda T, p: reduce(self.shape_signed_distance(T, p)), T_world_link, x)
 
@@ -505,7 +510,7 @@ class HandModel:
         it was most of the optimiser's step. Primitive shapes only (a mesh grid is per shape)."""
         nearest = self.nearest_shape(T_world_link.detach(), x.detach())  # (B, N)
         c = self._t(x.dtype, x.device)
-        T_world_shape = T_world_link[:, c["shape_link"]] @ c["shape_T"]  # (B, S, 4, 4)
+        T_world_shape = self._shape_poses(T_world_link)
         B, N = nearest.shape  # a batch of 1 on either side broadcasts, as in shape_signed_distance
         T = torch.gather(T_world_shape.expand(B, -1, -1, -1), 1, nearest[..., None, None].expand(-1, -1, 4, 4))
         R, t = T[..., :3, :3], T[..., :3, 3]  # (B, N, 3, 3), (B, N, 3): each point's nearest shape
