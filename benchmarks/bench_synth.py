@@ -2,7 +2,7 @@
 optimisation, MuJoCo refinement), and the process's peak memory.
 
     python benchmarks/bench_synth.py [--hand shadow] [--category mug] [--instances 0 1 2] [--steps 200] [--seeds 5]
-    python benchmarks/bench_synth.py --hand allegro --batch-table 5 20 100 [--cold]
+    python benchmarks/bench_synth.py --hand allegro --batch-table 5 20 100 [--cold] [--baseline-tree DIR]
 
 Prints each object's stage times and the medians; the paper needs 16 s per object on an RTX 3090.
 ``--batch-table N ...``: seconds per grasp for N grasps (N / 5 objects, 5 grasps each, refined), one
@@ -10,11 +10,18 @@ object at a time against all of them optimised as one batch (``dexfg synth --bat
 by side, stage by stage; warm caches (a first pass over the objects fills them), or with ``--cold``
 each mode from an empty DEXFG_CACHE and a new Synthesizer (signed-distance grids, shape codes,
 convex pieces built as a first run builds them).
+``--baseline-tree DIR``: also the per-object path of another checkout of this repository (e.g. a
+``git worktree`` of the commit an issue was measured on), on the same objects with the same settings,
+in a subprocess of this run, after a warm-up pass of its own over them; its row is printed with the
+largest batch's, and the speed-up of one batch over it.
 """
 from __future__ import annotations
 
 import argparse
+import json
 import os
+import subprocess
+import sys
 import resource
 import statistics
 import tempfile
@@ -43,6 +50,42 @@ def _run(hand: str, category: str, cfg: SynthConfig, objects: list[int], batched
     return time.perf_counter() - t, _stage_sums(per_object), syn
 
 
+#: the baseline checkout's per-object run (argv: tree, hand, category, steps, seeds, objects as JSON)
+_BASELINE_RUN = r"""
+import json, subprocess, sys, time
+tree = sys.argv[1]
+sys.path.insert(0, tree)
+import dexfg_framework  # the baseline checkout's, first on the path
+import torch
+from dexfg_framework.synth.pipeline import SynthConfig, Synthesizer, config_with
+hand, category, steps, seeds, objects = sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]), json.loads(sys.argv[6])
+cfg = config_with(SynthConfig(), steps=steps, seeds=seeds, refine=True, grasps=5)
+syn = Synthesizer(hand, category, cfg)
+for i in objects:  # warm-up pass, as the table's rows have (caches in memory and on disk)
+    syn.synthesize_object(i)
+t = time.perf_counter()
+per_object = [syn.synthesize_object(i) for i in objects]
+wall = time.perf_counter() - t
+commit = subprocess.run(["git", "-C", tree, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+stages = {k: sum(r[0]["timing"][k] for r in per_object) for k in ("contact", "mapping", "optimization", "refinement")}
+print(json.dumps({"wall": wall, "stages": stages, "commit": commit, "module": dexfg_framework.__file__,
+                  "threads": torch.get_num_threads()}))
+"""
+
+
+def baseline_per_object(tree: str, hand: str, category: str, cfg: SynthConfig, objects: list[int]) -> dict:
+    """Wall and stage seconds of the checkout ``tree``'s per-object path on ``objects`` (a subprocess)."""
+    out = subprocess.run([sys.executable, "-c", _BASELINE_RUN, os.path.abspath(tree), hand, category,
+                          str(cfg.optim.steps), str(cfg.optim.seeds), json.dumps(objects)],
+                         capture_output=True, text=True, cwd=tree, check=False)
+    if out.returncode != 0:
+        raise SystemExit(f"bench_synth: the baseline tree {tree} failed:\n{out.stderr[-2000:]}")
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    if not result["module"].startswith(os.path.abspath(tree)):
+        raise SystemExit(f"bench_synth: the baseline ran {result['module']}, not the tree {tree}")
+    return result
+
+
 def batch_table(args, cfg: SynthConfig) -> None:
     """Seconds per grasp at each size, one object at a time against one batch."""
     grasps = cfg.grasps
@@ -62,6 +105,13 @@ def batch_table(args, cfg: SynthConfig) -> None:
             g = len(objects) * grasps
             print(f"| {g} | {len(objects)} | {'one batch' if batched else 'per object'} | {wall / g:.2f} | "
                   + " | ".join(f"{stages[k] / g:.3f}" for k in STAGES) + f" | {rows[False] / wall:.2f}x |")
+        if args.baseline_tree and n == max(args.batch_table):
+            base = baseline_per_object(args.baseline_tree, args.hand, args.category, cfg, objects)
+            g = len(objects) * grasps
+            print(f"| {g} | {len(objects)} | per object at {base['commit']} | {base['wall'] / g:.2f} | "
+                  + " | ".join(f"{base['stages'][k] / g:.3f}" for k in STAGES) + f" | {rows[False] / base['wall']:.2f}x |")
+            print(f"one batch against the per-object path at {base['commit']} ({base['threads']} torch threads), "
+                  f"side by side in this run: {base['wall'] / rows[True]:.2f}x")
     print(f"peak resident memory {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MiB")
 
 
@@ -75,6 +125,8 @@ def main() -> None:
     ap.add_argument("--no-refine", action="store_true")
     ap.add_argument("--batch-table", type=int, nargs="+", help="grasp counts (5 per object): per object vs one batch")
     ap.add_argument("--cold", action="store_true", help="with --batch-table: empty caches for each mode")
+    ap.add_argument("--baseline-tree", help="with --batch-table: also another checkout's per-object path "
+                                            "(a git worktree), side by side at the largest size")
     args = ap.parse_args()
     cfg = config_with(SynthConfig(), steps=args.steps, seeds=args.seeds, refine=not args.no_refine)
     if args.batch_table:

@@ -48,11 +48,14 @@ def set_distance(a: Tensor, b: Tensor) -> Tensor:
             pa = a[s:s + rows].reshape(n, S * Ka, 3)
             pb = b[s:s + rows].reshape(n, R * Kb, 3)
             # |b|^2 - 2 a.b, then the min over each b set, then |a|^2 (constant along b) added
-            d2 = torch.baddbmm((pb * pb).sum(-1)[:, None], pa, pb.transpose(1, 2), alpha=-2)
-            d_b, j_b = d2.reshape(n, S, Ka, R, Kb).min(dim=4)  # closest point of each b set to each a point
+            d2 = torch.baddbmm((pb * pb).sum(-1)[:, None], pa, pb.transpose(1, 2), alpha=-2).reshape(n, S, Ka, R, Kb)
+            # the closest distance of each b set to each a point (amin: values only, many times faster
+            # than min with indices), then the a point of each (S, R) pair, then its b point
+            d_b = d2.amin(dim=4)
             j_a = (d_b + (pa * pa).sum(-1).reshape(n, S, Ka, 1)).argmin(dim=2)  # (b, S, R): the a point
             a_parts.append(j_a)
-            b_parts.append(j_b.gather(2, j_a[:, :, None]).squeeze(2))  # (b, S, R): its b point
+            row = d2.gather(2, j_a[:, :, None, :, None].expand(-1, -1, 1, -1, Kb))  # (b, S, 1, R, Kb)
+            b_parts.append(row.argmin(dim=4).squeeze(2))  # (b, S, R): its b point
         i_a, i_b = torch.cat(a_parts), torch.cat(b_parts)
     pa = a.gather(2, i_a[..., None].expand(-1, -1, -1, 3))  # (B, S, R, 3)
     pb = b.gather(2, i_b.transpose(1, 2)[..., None].expand(-1, -1, -1, 3)).transpose(1, 2)  # (B, S, R, 3)

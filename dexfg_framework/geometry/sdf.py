@@ -13,7 +13,8 @@ def sdf_box(p: Tensor, half: Tensor) -> Tensor:
     """(..., 3) points in the box frame, (..., 3) half sizes -> (...) signed distance."""
     q = p.abs() - half
     outside = q.clamp_min(0).norm(dim=-1)
-    inside = q.max(dim=-1).values.clamp_max(0)
+    # the same value either way: amax is the faster reduction, max's backward the cheaper one
+    inside = (q.max(dim=-1).values if q.requires_grad else q.amax(dim=-1)).clamp_max(0)
     return outside + inside
 
 
@@ -34,7 +35,7 @@ def sdf_cylinder(p: Tensor, radius: Tensor, half_length: Tensor) -> Tensor:
     dr = p[..., :2].norm(dim=-1) - radius
     dz = p[..., 2].abs() - half_length
     d = torch.stack([dr, dz], dim=-1)
-    return d.clamp_min(0).norm(dim=-1) + d.max(dim=-1).values.clamp_max(0)
+    return d.clamp_min(0).norm(dim=-1) + (d.max(dim=-1).values if d.requires_grad else d.amax(dim=-1)).clamp_max(0)
 
 
 # ---------------------------------------------------------------- triangle meshes

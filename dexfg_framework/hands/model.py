@@ -514,15 +514,18 @@ class HandModel:
         B, N = nearest.shape  # a batch of 1 on either side broadcasts, as in shape_signed_distance
         T = torch.gather(T_world_shape.expand(B, -1, -1, -1), 1, nearest[..., None, None].expand(-1, -1, 4, 4))
         R, t = T[..., :3, :3], T[..., :3, 3]  # (B, N, 3, 3), (B, N, 3): each point's nearest shape
-        local = ((x.expand(B, -1, -1) - t)[..., None, :] @ R)[..., 0, :]  # (B, N, 3): R^T (x - t)
-        out = torch.zeros_like(local[..., 0])
+        local = ((x.expand(B, -1, -1) - t)[..., None, :] @ R)[..., 0, :].reshape(B * N, 3)  # R^T (x - t)
+        near = nearest.reshape(B * N)
+        out = local.new_zeros(B * N)
         for kind, (s, e) in self._kind_slices.items():
             if e == s:
                 continue
-            on = (nearest >= s) & (nearest < e)
-            params = c[f"params_{kind}"][(nearest - s).clamp(0, e - s - 1)]  # (B, N, k): each point's own shape's
-            out = torch.where(on, _primitive_sdf(kind, local, params), out)
-        return out
+            # each kind's distance at the points whose nearest shape is of that kind only
+            on = ((near >= s) & (near < e)).nonzero().squeeze(1)
+            if len(on):
+                params = c[f"params_{kind}"][near[on] - s]  # (n, k): each point's own shape's
+                out = out.index_put((on,), _primitive_sdf(kind, local[on], params))
+        return out.reshape(B, N)
 
     def self_penetration(self, T_world_link: Tensor) -> Tensor:
         """(B,) sum of penetration depths of each link's sampled points into other, non-adjacent links.

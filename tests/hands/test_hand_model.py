@@ -31,6 +31,18 @@ def test_primitive_sdfs_match_exact_mesh_distance():
         np.testing.assert_allclose(analytic.numpy(), exact, atol=2e-4)  # tessellation error only
 
 
+def test_box_and_cylinder_distances_are_the_same_with_and_without_autograd():
+    """The no-grad search takes another reduction (amax) than the differentiated path (max): same values."""
+    p = torch.tensor(np.random.default_rng(2).uniform(-0.04, 0.04, (400, 3)))
+    for fn, args in ((sdf_fn.sdf_box, (torch.tensor([0.015, 0.01, 0.025]),)),
+                     (sdf_fn.sdf_cylinder, (torch.tensor(0.012), torch.tensor(0.02)))):
+        with torch.no_grad():
+            plain = fn(p, *args)
+        q = p.clone().requires_grad_(True)
+        traced = fn(q, *args)
+        assert traced.requires_grad and torch.equal(plain, traced.detach())
+
+
 def test_sdf_grid_error_is_within_its_bound():
     import trimesh
 
