@@ -47,10 +47,9 @@ def set_distance(a: Tensor, b: Tensor) -> Tensor:
             n = min(rows, B - s)
             pa = a[s:s + rows].reshape(n, S * Ka, 3)
             pb = b[s:s + rows].reshape(n, R * Kb, 3)
-            # |b|^2 - 2 a.b, then the min over each b set, then |a|^2 (constant along b) added
+            # |b|^2 - 2 a.b; its min over each b set (amin: values only, many times faster than min with
+            # indices), |a|^2 (constant along b) added, the a point of each (S, R) pair, then its b point
             d2 = torch.baddbmm((pb * pb).sum(-1)[:, None], pa, pb.transpose(1, 2), alpha=-2).reshape(n, S, Ka, R, Kb)
-            # the closest distance of each b set to each a point (amin: values only, many times faster
-            # than min with indices), then the a point of each (S, R) pair, then its b point
             d_b = d2.amin(dim=4)
             j_a = (d_b + (pa * pa).sum(-1).reshape(n, S, Ka, 1)).argmin(dim=2)  # (b, S, R): the a point
             a_parts.append(j_a)
