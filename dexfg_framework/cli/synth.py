@@ -32,6 +32,9 @@ def add_parser(sub) -> None:
     s.add_argument("--no-refine", action="store_true", help="skip the MuJoCo refinement")
     s.add_argument("--refine-mode", choices=["reset", "approach"], default=None,
                    help="reset: the grasp placed and resolved by MuJoCo (default); approach: backed off, moved in, closed")
+    s.add_argument("--close-deg", type=float, default=None,
+                   help="after the refinement, close each finger onto the object by up to this many degrees, "
+                        "stopping at contact (default 0: no closing step)")
     s.add_argument("--seed", type=int_at_least(0), default=None)
     s.add_argument("--render", action="store_true", help="a PNG per object under OUT/renders/")
     s.add_argument("--out", required=True, help="dataset folder (created, or resumed)")
@@ -85,7 +88,8 @@ def cmd_synth(args) -> int:
 
     cfg = config_with(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
                       seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
-                      refine_mode=args.refine_mode, weights=weight_arguments(args.weight))
+                      refine_mode=args.refine_mode, weights=weight_arguments(args.weight),
+                      close_deg=args.close_deg)
     # --out first: a file, an uncreatable path, another run's dataset or a second writer is refused
     # before the registry, the hand and the category are loaded
     device = resolve_device(args.device)

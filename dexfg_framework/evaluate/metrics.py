@@ -110,10 +110,13 @@ def recorded_grasp(model: HandModel, record: dict, which: str) -> tuple[torch.Te
 
 def final_grasp(model: HandModel, record: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, str]:
     """A record's final grasp: (1, Ja) joints, (1, 4, 4) palm pose, (1, Ja) the servo command that
-    holds it (a refined grasp's optimised joints), and which grasp it is."""
+    holds it (a refined grasp's closing-step command when it has one, else its optimised joints), and
+    which grasp it is."""
     which = "refined" if record.get("refined") else "optimized"
     q, W = recorded_grasp(model, record, which)
-    return q, W, recorded_grasp(model, record, "optimized")[0], which
+    command = (record.get("refined") or {}).get("command")
+    q_cmd = model.actuated_from_dict(command, torch.float64) if command else recorded_grasp(model, record, "optimized")[0]
+    return q, W, q_cmd, which
 
 
 class GraspEvaluator:

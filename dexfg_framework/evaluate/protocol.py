@@ -23,7 +23,7 @@ import numpy as np
 import torch
 
 from dexfg_framework.geometry.transforms import rotation_angle
-from dexfg_framework.sim.refine import palm_pose, reset_hand, set_palm
+from dexfg_framework.sim.refine import closing_direction, palm_pose, reset_hand, set_palm
 from dexfg_framework.sim.scene import build_scene
 
 if TYPE_CHECKING:
@@ -59,20 +59,9 @@ class SimProtocol:
 
 def squeeze_targets(model: HandModel, q: np.ndarray, cfg: SimProtocol) -> np.ndarray:
     """(Ja,) joints each flexion joint driven further towards the palm (towards ``closed``), clamped."""
-    q_open = model.named_pose("open", torch.float64)[0].numpy()
-    q_closed = model.named_pose("closed", torch.float64)[0].numpy()
-    out = q.copy()
-    for k, name in enumerate(model.actuated_joint_names):
-        entry = model.spec.joint_map.get(name)
-        if entry is not None and not entry.canonical.endswith("_flex"):
-            continue
-        direction = np.sign(q_closed[k] - q_open[k])
-        if direction == 0:
-            continue
-        prismatic = model.description.urdf.joints[name].type == "prismatic"
-        step = cfg.squeeze_prismatic if prismatic else math.radians(cfg.squeeze_deg)
-        out[k] = q[k] + direction * step
-    return np.clip(out, model.lower, model.upper)
+    step = np.array([cfg.squeeze_prismatic if model.description.urdf.joints[name].type == "prismatic"
+                     else math.radians(cfg.squeeze_deg) for name in model.actuated_joint_names])
+    return np.clip(q + closing_direction(model) * step, model.lower, model.upper)
 
 
 def _object_pose(d, idx) -> tuple[np.ndarray, np.ndarray]:

@@ -10,8 +10,14 @@ The object is static and the servos hold the optimised joints. Two ways in (``Re
   through the object). Closer to a real execution, but fingers that must thread through an opening
   get stopped on its rim.
 
-The joints and palm pose it settles at are the refined grasp; the optimised joints remain the servo
-command that holds it (kept in the record).
+Optionally (``close_deg`` > 0, off by default) the fingers are then closed onto the object: each
+flexion servo's command moves towards the ``closed`` pose, up to ``close_deg`` degrees
+(``close_prismatic`` metres for a prismatic joint), and stops as soon as a link it moves touches the
+object, so a finger left just short of its contact region reaches it.
+
+The joints and palm pose it settles at are the refined grasp; the servo command that holds it is the
+optimised joints, or, after the closing step, the commands where each servo stopped (both kept in the
+record).
 """
 from __future__ import annotations
 
@@ -39,6 +45,9 @@ class RefineConfig:
     close_steps: int = 250
     settle_steps: int = 150
     timestep: float = 0.002
+    close_deg: float = 0.0  # the closing step's largest motion per flexion joint, degrees (0: no closing)
+    close_prismatic: float = 0.01  # m, for prismatic joints
+    close_contact_steps: int = 300
 
 
 @dataclass
@@ -49,6 +58,7 @@ class RefineResult:
     penetration_after: float
     contacts: int  # hand-object contacts at the end
     seconds: float
+    command: torch.Tensor | None = None  # (1, Ja) the servo command after the closing step (None: no closing)
 
 
 def _penetration(m, d, idx) -> tuple[float, int]:
@@ -99,6 +109,58 @@ def reset_hand(m, d, idx, model: HandModel, q: np.ndarray, W_palm: np.ndarray, c
     mujoco.mj_forward(m, d)
 
 
+def closing_direction(model: HandModel) -> np.ndarray:
+    """(Ja,) +1 / -1 the way each flexion joint closes (towards the ``closed`` pose), 0 for joints that
+    do not close (spread, rotation: joints mapped to a canonical joint that is not ``*_flex``)."""
+    q_open = model.named_pose("open", torch.float64)[0].numpy()
+    q_closed = model.named_pose("closed", torch.float64)[0].numpy()
+    out = np.zeros(len(model.actuated_joint_names))
+    for k, name in enumerate(model.actuated_joint_names):
+        entry = model.spec.joint_map.get(name)
+        if entry is None or entry.canonical.endswith("_flex"):
+            out[k] = np.sign(q_closed[k] - q_open[k])
+    return out
+
+
+def _subtree_bodies(m, body: int) -> set[int]:
+    """Ids of ``body`` and every body below it in the MjModel ``m``."""
+    out = set()
+    for b in range(m.nbody):
+        p = b
+        while p > 0:
+            if p == body:
+                out.add(b)
+                break
+            p = int(m.body_parentid[p])
+    return out
+
+
+def close_to_contact(m, d, idx, model: HandModel, command: np.ndarray, cfg: RefineConfig) -> np.ndarray:
+    """The closing step: each flexion servo's (Ja,) ``command`` moved towards ``closed`` by up to
+    ``cfg.close_deg`` (``close_prismatic``) over ``close_contact_steps`` steps, each stopped once a link
+    it moves touches the object; returns the commands where they stopped."""
+    import mujoco  # lazy: MuJoCo, only when simulating
+
+    step = np.array([cfg.close_prismatic if model.description.urdf.joints[n].type == "prismatic"
+                     else np.radians(cfg.close_deg) for n in model.actuated_joint_names]) / cfg.close_contact_steps
+    direction = closing_direction(model)
+    moved = [_subtree_bodies(m, int(m.jnt_bodyid[m.actuator_trnid[a, 0]])) for a in range(m.nu)]
+    obj = set(idx.object_geoms.tolist())
+    stopped = direction == 0
+    target = command.astype(np.float64).copy()
+    for _ in range(cfg.close_contact_steps):
+        touching = set()
+        for i in range(d.ncon):
+            c = d.contact[i]
+            if (c.geom1 in obj) != (c.geom2 in obj):
+                touching.add(int(m.geom_bodyid[c.geom2 if c.geom1 in obj else c.geom1]))
+        stopped |= np.array([bool(touching & moved[a]) for a in range(m.nu)])
+        target = np.where(stopped, target, np.clip(target + direction * step, model.lower, model.upper))
+        d.ctrl[:] = target
+        mujoco.mj_step(m, d)
+    return target
+
+
 def palm_pose(m, d, idx, model) -> np.ndarray:
     T = np.eye(4)
     T[:3, :3] = d.xmat[idx.root_body].reshape(3, 3)
@@ -123,7 +185,7 @@ def refine_grasp(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torc
     if cfg.mode == "reset":
         for _ in range(cfg.close_steps + cfg.settle_steps):
             mujoco.mj_step(m, d)
-        return _result(m, d, idx, model, pen_before, t0)
+        return _closed(m, d, idx, model, q_t[0].numpy(), cfg, pen_before, t0)
     if cfg.mode != "approach":
         raise DexfgError(f"refinement mode {cfg.mode!r}: choose reset or approach")
     # start: backed off along the palm normal, fingers part open
@@ -144,7 +206,21 @@ def refine_grasp(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torc
         mujoco.mj_step(m, d)
     for _ in range(cfg.settle_steps):
         mujoco.mj_step(m, d)
-    return _result(m, d, idx, model, pen_before, t0)
+    return _closed(m, d, idx, model, q_t[0].numpy(), cfg, pen_before, t0)
+
+
+def _closed(m, d, idx, model, command: np.ndarray, cfg: RefineConfig, pen_before: float, t0: float) -> RefineResult:
+    """The refinement's result, after the closing step when ``cfg.close_deg`` asks for one."""
+    import mujoco  # lazy: MuJoCo, only when simulating
+
+    if cfg.close_deg <= 0:
+        return _result(m, d, idx, model, pen_before, t0)
+    stopped = close_to_contact(m, d, idx, model, command, cfg)
+    for _ in range(cfg.settle_steps):
+        mujoco.mj_step(m, d)
+    out = _result(m, d, idx, model, pen_before, t0)
+    out.command = torch.as_tensor(stopped, dtype=torch.float64)[None]
+    return out
 
 
 def _result(m, d, idx, model, pen_before: float, t0: float) -> RefineResult:

@@ -77,7 +77,9 @@ class SynthConfig:
 
 
 #: Settings added after datasets were made with this config, and the value that behaves as before.
-HASH_NEUTRAL: dict[tuple[str, ...], object] = {("optim", "weights", "coverage"): 0.0}
+HASH_NEUTRAL: dict[tuple[str, ...], object] = {
+    ("optim", "weights", "coverage"): 0.0, ("refinement", "close_deg"): 0.0,
+    ("refinement", "close_prismatic"): 0.01, ("refinement", "close_contact_steps"): 300}
 
 
 def pose_record(W: torch.Tensor) -> dict:
@@ -100,9 +102,12 @@ def refined_record(model, rr: RefineResult, wrist: torch.Tensor | None = None) -
     """A MuJoCo refinement as a record's ``refined`` field (``wrist``: its palm pose carried into
     another frame; default the refinement's own)."""
     aq, fq = joint_records(model, rr.q)
-    return {"q": aq, "q_full": fq, "wrist": pose_record(rr.wrist if wrist is None else wrist),
-            "penetration_before_mm": round(rr.penetration_before * 1000, 3),
-            "penetration_after_mm": round(rr.penetration_after * 1000, 3), "contacts": rr.contacts}
+    out = {"q": aq, "q_full": fq, "wrist": pose_record(rr.wrist if wrist is None else wrist),
+           "penetration_before_mm": round(rr.penetration_before * 1000, 3),
+           "penetration_after_mm": round(rr.penetration_after * 1000, 3), "contacts": rr.contacts}
+    if rr.command is not None:  # the closing step's servo command (else the optimised joints hold it)
+        out["command"] = joint_records(model, rr.command)[0]
+    return out
 
 
 class Synthesizer:
@@ -442,9 +447,11 @@ LOSS_GROUPS = {
 def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, seeds: int | None = None,
                 init: str | None = None, refine: bool | None = None, seed: int | None = None,
                 off: tuple[str, ...] = (), planner: str | None = None, grasps: int | None = None,
-                refine_mode: str | None = None, weights: dict[str, float] | None = None) -> SynthConfig:
+                refine_mode: str | None = None, weights: dict[str, float] | None = None,
+                close_deg: float | None = None) -> SynthConfig:
     """A SynthConfig with CLI-style overrides (``off``: loss weights, or the paper's terms L_C, L_A,
-    L_G, L_IP, L_SP, set to 0; ``weights``: loss weights by name, e.g. ``{"coverage": 30}``)."""
+    L_G, L_IP, L_SP, set to 0; ``weights``: loss weights by name, e.g. ``{"coverage": 30}``;
+    ``close_deg``: the refinement's closing step, degrees, 0 for none)."""
     off = tuple(w for name in off for w in LOSS_GROUPS.get(name, (name,)))
     optim = base.optim
     for flag, value, least in (("--steps", steps, 0), ("--seeds", seeds, 1), ("--seed", seed, 0)):
@@ -482,6 +489,10 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
         if refine_mode not in ("reset", "approach"):
             raise DexfgError(f"--refine-mode {refine_mode!r}: choose reset or approach")
         kw["refinement"] = replace(base.refinement, mode=refine_mode)
+    if close_deg is not None:
+        if not (0 <= close_deg <= 90):
+            raise DexfgError(f"--close-deg {close_deg}: give 0 (no closing step) to 90 degrees")
+        kw["refinement"] = replace(kw.get("refinement", base.refinement), close_deg=float(close_deg))
     if grasps is not None:
         if grasps < 1:
             raise DexfgError(f"--grasps {grasps}: give at least 1")

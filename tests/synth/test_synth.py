@@ -143,6 +143,38 @@ def test_refinement_removes_penetration(mug_synth):
     assert np.all(res.q[0].numpy() >= lo - 1e-6) and np.all(res.q[0].numpy() <= hi + 1e-6)
 
 
+def test_the_closing_step_closes_flexion_servos_only_and_stops_them_at_contact(mug_synth):
+    from dataclasses import replace
+
+    from dexfg_framework.evaluate.metrics import final_grasp
+    from dexfg_framework.optim.target import make_target
+    from dexfg_framework.sim.refine import RefineConfig, closing_direction, refine_grasp
+    from dexfg_framework.synth.pipeline import refined_record
+
+    model = mug_synth.model
+    q0, _ = mug_synth.initial_grasp()
+    tgt = make_target(mug_synth.maps, mug_synth.demo.object, mug_synth.finger_map)
+    W = mug_synth.demo.wrist.clone()
+    W[0, :3, 3] += torch.as_tensor(0.01 * W[0, :3, 2].numpy())  # backed 1 cm off the mug
+    plain = refine_grasp(model, tgt.obj, q0, W)
+    closed = refine_grasp(model, tgt.obj, q0, W, replace(RefineConfig(), close_deg=30.0))
+    assert plain.command is None and closed.command is not None
+    moved = (closed.command - q0.double())[0].numpy()
+    direction = closing_direction(model)
+    assert np.all(moved[direction == 0] == 0)  # spread and rotation joints untouched
+    assert np.all(moved * direction >= -1e-9) and np.all(np.abs(moved) <= np.radians(30) + 1e-6)
+    at_limit = np.isclose(closed.command[0].numpy(), np.where(direction > 0, model.upper, model.lower))
+    # without a contact to stop them, every closing servo would travel its 30 degrees or reach its limit
+    assert np.any((np.abs(moved) < np.radians(30) - 1e-3) & ~at_limit & (direction != 0))
+    # the record keeps the command, and the SR protocol's servo targets are read from it
+    rec = {"optimized": {"q": dict(zip(model.actuated_joint_names, q0[0].tolist())),
+                         "wrist": {"position": [0, 0, 0], "quaternion_wxyz": [1, 0, 0, 0]}},
+           "refined": refined_record(model, closed)}
+    q, _, q_cmd, which = final_grasp(model, rec)
+    assert which == "refined" and torch.allclose(q_cmd, closed.command, atol=1e-6)
+    assert not torch.allclose(q_cmd, q0.double(), atol=1e-6)
+
+
 def _records(folder):
     out = {}
     for shard in sorted((folder / "shards").glob("*.jsonl")):
