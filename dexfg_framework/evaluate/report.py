@@ -55,6 +55,8 @@ def method_label(manifest: dict) -> str:
         label += " (full mesh)"
     if not cfg.get("refine", True):
         label += " (no refine)"
+    elif (cfg.get("refinement") or {}).get("close_deg"):
+        label += f" close={cfg['refinement']['close_deg']:g}deg"
     return label
 
 
