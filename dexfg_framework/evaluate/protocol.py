@@ -23,7 +23,7 @@ import numpy as np
 import torch
 
 from dexfg_framework.geometry.transforms import rotation_angle
-from dexfg_framework.sim.refine import closing_direction, palm_pose, reset_hand, set_palm
+from dexfg_framework.sim.refine import closing_direction, joint_steps, palm_pose, reset_hand, set_palm
 from dexfg_framework.sim.scene import build_scene
 
 if TYPE_CHECKING:
@@ -59,8 +59,7 @@ class SimProtocol:
 
 def squeeze_targets(model: HandModel, q: np.ndarray, cfg: SimProtocol) -> np.ndarray:
     """(Ja,) joints each flexion joint driven further towards the palm (towards ``closed``), clamped."""
-    step = np.array([cfg.squeeze_prismatic if model.description.urdf.joints[name].type == "prismatic"
-                     else math.radians(cfg.squeeze_deg) for name in model.actuated_joint_names])
+    step = joint_steps(model, math.radians(cfg.squeeze_deg), cfg.squeeze_prismatic)
     return np.clip(q + closing_direction(model) * step, model.lower, model.upper)
 
 

@@ -61,16 +61,28 @@ class RefineResult:
     command: torch.Tensor | None = None  # (1, Ja) the servo command after the closing step (None: no closing)
 
 
-def _penetration(m, d, idx) -> tuple[float, int]:
-    """Deepest hand-object penetration (m) and the number of hand-object contacts."""
+def _object_contacts(d, idx):
+    """The hand-object contacts of ``d``, as (contact, the hand's geom id)."""
     obj = set(idx.object_geoms.tolist())
-    deepest, n = 0.0, 0
     for i in range(d.ncon):
         c = d.contact[i]
         if (c.geom1 in obj) != (c.geom2 in obj):
-            n += 1
-            deepest = max(deepest, -float(c.dist))
+            yield c, (c.geom2 if c.geom1 in obj else c.geom1)
+
+
+def _penetration(m, d, idx) -> tuple[float, int]:
+    """Deepest hand-object penetration (m) and the number of hand-object contacts."""
+    deepest, n = 0.0, 0
+    for c, _ in _object_contacts(d, idx):
+        n += 1
+        deepest = max(deepest, -float(c.dist))
     return deepest, n
+
+
+def joint_steps(model: HandModel, angle: float, distance: float) -> np.ndarray:
+    """(Ja,) ``angle`` (radians) for each revolute actuated joint, ``distance`` (m) for a prismatic one."""
+    return np.array([distance if model.description.urdf.joints[n].type == "prismatic" else angle
+                     for n in model.actuated_joint_names])
 
 
 def _root_pose(model, W_palm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -141,19 +153,13 @@ def close_to_contact(m, d, idx, model: HandModel, command: np.ndarray, cfg: Refi
     it moves touches the object; returns the commands where they stopped."""
     import mujoco  # lazy: MuJoCo, only when simulating
 
-    step = np.array([cfg.close_prismatic if model.description.urdf.joints[n].type == "prismatic"
-                     else np.radians(cfg.close_deg) for n in model.actuated_joint_names]) / cfg.close_contact_steps
+    step = joint_steps(model, np.radians(cfg.close_deg), cfg.close_prismatic) / cfg.close_contact_steps
     direction = closing_direction(model)
     moved = [_subtree_bodies(m, int(m.jnt_bodyid[m.actuator_trnid[a, 0]])) for a in range(m.nu)]
-    obj = set(idx.object_geoms.tolist())
     stopped = direction == 0
     target = command.astype(np.float64).copy()
     for _ in range(cfg.close_contact_steps):
-        touching = set()
-        for i in range(d.ncon):
-            c = d.contact[i]
-            if (c.geom1 in obj) != (c.geom2 in obj):
-                touching.add(int(m.geom_bodyid[c.geom2 if c.geom1 in obj else c.geom1]))
+        touching = {int(m.geom_bodyid[g]) for _, g in _object_contacts(d, idx)}
         stopped |= np.array([bool(touching & moved[a]) for a in range(m.nu)])
         target = np.where(stopped, target, np.clip(target + direction * step, model.lower, model.upper))
         d.ctrl[:] = target
