@@ -14,6 +14,11 @@ convex pieces built as a first run builds them).
 ``git worktree`` of the commit an issue was measured on), on the same objects with the same settings,
 in a subprocess of this run, after a warm-up pass of its own over them; its row is printed with the
 largest batch's, and the speed-up of one batch over it.
+``--rounds K`` (with ``--baseline-tree``): K timed passes of each, the baseline's and one batch's
+taken in turn (A B, B A, A B, ...) after one warm-up each, so a machine whose speed drifts during the
+run slows both alike; prints every round and the median speed-up.
+
+    python benchmarks/bench_synth.py --hand allegro --batch-table 100 --baseline-tree DIR --rounds 3
 """
 from __future__ import annotations
 
@@ -86,6 +91,69 @@ def baseline_per_object(tree: str, hand: str, category: str, cfg: SynthConfig, o
     return result
 
 
+#: the baseline checkout as a server: a warm-up pass, then one timed pass per "run" line on stdin
+_BASELINE_SERVE = _BASELINE_RUN.replace("""t = time.perf_counter()
+per_object = [syn.synthesize_object(i) for i in objects]
+wall = time.perf_counter() - t
+""", """print("ready", flush=True)
+for line in sys.stdin:
+    if line.strip() != "run":
+        break
+    t = time.perf_counter()
+    per_object = [syn.synthesize_object(i) for i in objects]
+    wall = time.perf_counter() - t
+    stages = {k: sum(r[0]["timing"][k] for r in per_object) for k in ("contact", "mapping", "optimization", "refinement")}
+    print(json.dumps({"wall": wall, "stages": stages, "module": dexfg_framework.__file__}), flush=True)
+sys.exit(0)
+""")
+assert "ready" in _BASELINE_SERVE, "the baseline server script lost its timed loop"
+
+
+def interleaved_rounds(args, cfg: SynthConfig) -> None:
+    """One batch against the baseline tree's per-object path, ``args.rounds`` timed passes each, in turn."""
+    n = max(args.batch_table)
+    objects = list(range(max(1, n // cfg.grasps)))
+    g = len(objects) * cfg.grasps
+    tree = os.path.abspath(args.baseline_tree)
+    commit = subprocess.run(["git", "-C", tree, "rev-parse", "--short", "HEAD"], capture_output=True,
+                            text=True).stdout.strip()
+    print(f"{args.hand} on {args.category}: {g} refined grasps ({len(objects)} objects x {cfg.grasps}), "
+          f"{cfg.optim.seeds} seeds x {cfg.optim.steps} steps, warm caches; one batch here against the per-object "
+          f"path at {commit}, {args.rounds} rounds in turn; {environment_line()}")
+    server = subprocess.Popen([sys.executable, "-c", _BASELINE_SERVE, tree, args.hand, args.category,
+                               str(cfg.optim.steps), str(cfg.optim.seeds), json.dumps(objects)],
+                              stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, cwd=tree)
+    assert server.stdin is not None and server.stdout is not None
+
+    def baseline_pass() -> float:
+        server.stdin.write("run\n")
+        server.stdin.flush()
+        result = json.loads(server.stdout.readline())
+        if not result["module"].startswith(tree):
+            raise SystemExit(f"bench_synth: the baseline ran {result['module']}, not the tree {tree}")
+        return result["wall"]
+
+    _, _, syn = _run(args.hand, args.category, cfg, objects, True, False)  # warm-up here
+    if server.stdout.readline().strip() != "ready":  # and the baseline's own warm-up pass
+        raise SystemExit(f"bench_synth: the baseline tree {tree} failed to start")
+    print("| round | order | per object at " + commit + " (s/grasp) | one batch (s/grasp) | speed-up |")
+    print("|---|---|---|---|---|")
+    ratios = []
+    for r in range(args.rounds):
+        walls = {}
+        order = ("baseline", "batch") if r % 2 == 0 else ("batch", "baseline")
+        for which in order:
+            walls[which] = baseline_pass() if which == "baseline" else _run(args.hand, args.category, cfg, objects,
+                                                                            True, False, syn)[0]
+        ratios.append(walls["baseline"] / walls["batch"])
+        print(f"| {r + 1} | {' then '.join(order)} | {walls['baseline'] / g:.2f} | {walls['batch'] / g:.2f} | "
+              f"{ratios[-1]:.2f}x |", flush=True)
+    server.stdin.close()
+    server.wait()
+    print(f"median speed-up over {args.rounds} rounds: {statistics.median(ratios):.2f}x "
+          f"(range {min(ratios):.2f}-{max(ratios):.2f}x)")
+
+
 def batch_table(args, cfg: SynthConfig) -> None:
     """Seconds per grasp at each size, one object at a time against one batch."""
     grasps = cfg.grasps
@@ -127,8 +195,13 @@ def main() -> None:
     ap.add_argument("--cold", action="store_true", help="with --batch-table: empty caches for each mode")
     ap.add_argument("--baseline-tree", help="with --batch-table: also another checkout's per-object path "
                                             "(a git worktree), side by side at the largest size")
+    ap.add_argument("--rounds", type=int, default=0,
+                    help="with --baseline-tree: this many timed passes of the baseline and of one batch, in turn")
     args = ap.parse_args()
     cfg = config_with(SynthConfig(), steps=args.steps, seeds=args.seeds, refine=not args.no_refine)
+    if args.batch_table and args.baseline_tree and args.rounds > 0:
+        interleaved_rounds(args, config_with(cfg, grasps=5))
+        return
     if args.batch_table:
         batch_table(args, config_with(cfg, grasps=5))
         return

@@ -9,7 +9,9 @@ ContactGrasp-style; run as their sources are, without DexFG's MuJoCo refinement)
 ablation (DexFG without refinement, one term removed at a time, as the paper's ablation); Schunk
 SVH for DexFG's own row. Every dataset and every evaluation is resumable: run it again after an
 interruption and it goes on. ``--instances`` / ``--rows`` run a smaller version (said in the report);
-``--quick`` is the five comparison rows on one test instance per category.
+``--quick`` is the five comparison rows on one test instance per category. The ``*_paper_mapping``
+rows are DexFG with the paper's mapping (``--free-finger-weight 1``: every finger alike) beside the
+default, which weighs the fingers that do not touch the object in the demonstration less.
 """
 from __future__ import annotations
 
@@ -23,8 +25,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-#: row name -> (planner, hand, loss terms off, refine)
-ROWS = {
+#: row name -> (planner, hand, loss terms off, refine[, config_with overrides])
+ROWS: dict[str, tuple] = {
     "dexfg_allegro": ("dexfg", "allegro", (), True),
     "dexpilot_allegro": ("dexpilot", "allegro", (), False),
     "graspit_allegro": ("graspit", "allegro", (), False),
@@ -35,6 +37,9 @@ ROWS = {
     "ablation_no_LA": ("dexfg", "allegro", ("L_A",), False),
     "ablation_no_LSP": ("dexfg", "allegro", ("L_SP",), False),
     "ablation_no_LIP": ("dexfg", "allegro", ("L_IP",), False),
+    # the paper's mapping (every finger's task vectors and joint goals alike), beside the default
+    "dexfg_allegro_paper_mapping": ("dexfg", "allegro", (), True, {"free_finger_weight": 1.0}),
+    "dexfg_svh_paper_mapping": ("dexfg", "schunk_svh", (), True, {"free_finger_weight": 1.0}),
 }
 CATEGORIES = ["spray_bottle", "mug", "knife", "pen", "key", "camera", "phone", "flashlight", "hammer", "scissors"]
 
@@ -77,8 +82,8 @@ def _synth_job(job):
     torch.set_num_threads(1)
     from dexfg_framework.synth.pipeline import config_with, synthesize
 
-    planner, hand, off, refine = ROWS[row]
-    cfg = config_with(planner=planner, grasps=grasps, refine=refine, off=off)
+    planner, hand, off, refine, *overrides = ROWS[row]
+    cfg = config_with(planner=planner, grasps=grasps, refine=refine, off=off, **(overrides[0] if overrides else {}))
     t0 = time.perf_counter()
     from dexfg_framework.registry import get_registry
 
@@ -113,7 +118,7 @@ def main(argv=None) -> int:
                + (f" --instances {args.instances}" if args.instances != 4 and not args.quick else "")
                + f" --out {args.out} --report {args.report}")
     if args.rows is None:
-        args.rows = [r for r in ROWS if not (args.quick and r.startswith("ablation_"))]
+        args.rows = [r for r in ROWS if not (args.quick and (r.startswith("ablation_") or r.endswith("_paper_mapping")))]
     out = Path(args.out)
     jobs = [(r, c, str(out / r / c), args.instances, args.grasps) for r in args.rows for c in args.categories]
     t0 = time.perf_counter()

@@ -34,7 +34,10 @@ def add_parser(sub) -> None:
                    help="reset: the grasp placed and resolved by MuJoCo (default); approach: backed off, moved in, closed")
     s.add_argument("--close-deg", type=float, default=None,
                    help="after the refinement, close each finger onto the object by up to this many degrees, "
-                        "stopping at contact (default 0: no closing step)")
+                        "stopping at contact (default 30; 0: no closing step, the paper's refinement)")
+    s.add_argument("--free-finger-weight", type=float, default=None,
+                   help="the mapping's weight for fingers that do not touch the object in the demonstration, "
+                        "task vectors and joint goals alike (default 0.2; 1: the paper, every finger alike)")
     s.add_argument("--seed", type=int_at_least(0), default=None)
     s.add_argument("--render", action="store_true", help="a PNG per object under OUT/renders/")
     s.add_argument("--out", required=True, help="dataset folder (created, or resumed)")
@@ -89,7 +92,7 @@ def cmd_synth(args) -> int:
     cfg = config_with(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
                       seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
                       refine_mode=args.refine_mode, weights=weight_arguments(args.weight),
-                      close_deg=args.close_deg)
+                      close_deg=args.close_deg, free_finger_weight=args.free_finger_weight)
     # --out first: a file, an uncreatable path, another run's dataset or a second writer is refused
     # before the registry, the hand and the category are loaded
     device = resolve_device(args.device)

@@ -20,6 +20,8 @@ from dexfg_framework.atomic import atomic_write
 from dexfg_framework.evaluate.metrics import EvalConfig, evaluate_records
 from dexfg_framework.evaluate.protocol import PHASES
 from dexfg_framework.optim.losses import LossWeights
+from dexfg_framework.retarget.mapping import MappingConfig
+from dexfg_framework.sim.refine import RefineConfig
 from dexfg_framework.synth.dataset import EVAL_LOCK_FILE, GraspDataset, WriterLock
 from dexfg_framework.synth.pipeline import LOSS_GROUPS
 
@@ -49,14 +51,21 @@ def method_label(manifest: dict) -> str:
         label += " -" + ",".join(off)
     if cfg.get("init", "mapping") != "mapping":
         label += f" init={cfg['init']}"
+    elif cfg.get("planner", "dexfg") == "dexfg":
+        # a dataset made before the setting existed has the paper's mapping, 1
+        weight = (cfg.get("mapping") or {}).get("free_finger_weight", 1.0)
+        if weight != MappingConfig().free_finger_weight:
+            label += f" free-finger={weight:g}"
     if cfg.get("planner") == "dexfg-net" and cfg.get("refine_steps") == 0:
         label += " (no RefineNet)"
     if cfg.get("planner") == "dexfg-net" and cfg.get("object") == "mesh":
         label += " (full mesh)"
     if not cfg.get("refine", True):
         label += " (no refine)"
-    elif (cfg.get("refinement") or {}).get("close_deg"):
-        label += f" close={cfg['refinement']['close_deg']:g}deg"
+    else:  # a dataset made before the closing step existed had none
+        close = (cfg.get("refinement") or {}).get("close_deg", 0.0)
+        if close != RefineConfig().close_deg:
+            label += f" close={close:g}deg" if close else " no-close"
     return label
 
 

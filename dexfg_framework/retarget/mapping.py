@@ -1,8 +1,14 @@
 """Human-to-robot hand grasp mapping (the paper's step 3, "Hand Grasp Mapping").
 
-    S(q_h, q) = sum_i || F_i(q_h) - F_i(q) ||        task vectors: fingertip and DIP to the palm origin, cm
-    J(q_h, q) = sum_j | q_h^j - q^j |                 direct joint mapping through the canonical joints
+    S(q_h, q) = sum_i w_i || F_i(q_h) - F_i(q) ||    task vectors: fingertip and DIP to the palm origin, cm
+    J(q_h, q) = sum_j w_j | q_h^j - q^j |             direct joint mapping through the canonical joints
     E = a1 * S + a2 * J,   a1 = 1, a2 = 5
+
+w is 1 for the fingers that touch the object in the demonstration and ``free_finger_weight`` (0.2)
+for the others; the paper weighs every finger alike (``free_finger_weight`` 1, ``dexfg synth
+--free-finger-weight 1``). On the SVH the paper's cost gives up the pen demo's opposed thumb (0.92
+rad -> 0.00), because opposing it also cups the palm under the ring and little fingers, which do
+not touch the pen; weighted 0.2 they keep it (0.92). docs/evaluation/failures.md has the figures.
 
 S is in centimetres, as the paper's contact distances: in metres the task term would be a
 hundredth of the joint term and the mapping would be direct joint mapping alone. E is
@@ -39,6 +45,11 @@ class MappingConfig:
     ftol_abs: float = 1e-9
     smooth: float = 1e-4  # |x| ~ sqrt(x^2 + smooth^2): differentiable at 0
     task_unit: float = 100.0  # task vectors measured in centimetres
+    #: weight of the task vectors and joint goals of fingers that do not touch the object in the
+    #: demonstration (1: the paper, every finger alike; see map_grasp's ``finger_contact``). Below
+    #: 1, a hand that cannot copy every finger at once (the SVH cups its ring and little fingers
+    #: with its thumb opposition) keeps the gesture of the fingers that hold the object.
+    free_finger_weight: float = 0.2
 
 
 @dataclass
@@ -95,25 +106,33 @@ def _rename_finger(joint: str, finger_map: dict[str, str]) -> str | None:
 
 @dataclass
 class _TaskVectors:
-    """The task term's data: robot keypoint indices (P,) and their goal vectors (P, 3), palm frame."""
+    """The task term's data: robot keypoint indices (P,), their goal vectors (P, 3), palm frame,
+    and weights (P,)."""
 
     robot_index: torch.Tensor
     goal: torch.Tensor
+    weight: torch.Tensor
 
 
 @dataclass
 class _JointGoals:
-    """The joint term's data: robot joint indices (G,), their canonical scale/offset and goal angles."""
+    """The joint term's data: robot joint indices (G,), their canonical scale/offset, goal angles
+    and weights (G,)."""
 
     index: torch.Tensor
     scale: torch.Tensor
     offset: torch.Tensor
     goal: torch.Tensor
+    weight: torch.Tensor
 
 
 def _task_vectors(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_map: dict[str, str],
-                  object_scale: float) -> _TaskVectors:
-    """F_i of the paper: from each human fingertip/DIP the robot finger reproduces to the palm origin."""
+                  object_scale: float, finger_contact: dict[str, int] | None = None,
+                  free_finger_weight: float = 1.0) -> _TaskVectors:
+    """F_i of the paper: from each human fingertip/DIP the robot finger reproduces to the palm origin.
+
+    With ``finger_contact`` (demo contact points per human finger), the vectors of robot fingers
+    whose human finger has none are weighted ``free_finger_weight``, the others 1."""
     with torch.no_grad():
         kp_h = human.keypoints(human.forward_kinematics(q_human))[0] * object_scale  # (Kh, 3) palm frame
     h_names = human.keypoint_names
@@ -126,12 +145,17 @@ def _task_vectors(human: HandModel, q_human: torch.Tensor, robot: HandModel, fin
     if not pairs:
         raise DexfgError(f"hand {robot.name!r}: no fingertip/DIP keypoint to retarget (keypoints "
                          f"{robot.keypoint_names}, finger map {finger_map})")
-    return _TaskVectors(torch.tensor([p[0] for p in pairs]), -kp_h[[p[1] for p in pairs]])
+    weight = [1.0 if finger_contact is None or finger_contact.get(h_names[p[1]].split("_", 1)[0], 0) > 0
+              else free_finger_weight for p in pairs]
+    return _TaskVectors(torch.tensor([p[0] for p in pairs]), -kp_h[[p[1] for p in pairs]],
+                        torch.tensor(weight, dtype=kp_h.dtype))
 
 
-def _joint_goals(human_canon: dict[str, float], robot: HandModel, finger_map: dict[str, str]) -> _JointGoals:
-    """The human's canonical angles each robot joint in the joint map should copy."""
-    rows, scales, offsets, goals = [], [], [], []
+def _joint_goals(human_canon: dict[str, float], robot: HandModel, finger_map: dict[str, str],
+                 finger_contact: dict[str, int] | None = None, free_finger_weight: float = 1.0) -> _JointGoals:
+    """The human's canonical angles each robot joint in the joint map should copy, weighted as
+    :func:`_task_vectors` weights its finger."""
+    rows, scales, offsets, goals, weights = [], [], [], [], []
     for joint, entry in robot.spec.joint_map.items():
         src = _rename_finger(entry.canonical, finger_map) if entry.canonical.split("_")[0] in canonical.FINGERS else None
         if src is None or src not in human_canon:
@@ -140,9 +164,12 @@ def _joint_goals(human_canon: dict[str, float], robot: HandModel, finger_map: di
         scales.append(entry.scale)
         offsets.append(entry.offset)
         goals.append(human_canon[src])
+        touches = finger_contact is None or finger_contact.get(src.split("_", 1)[0], 0) > 0
+        weights.append(1.0 if touches else free_finger_weight)
     f64 = torch.float64
     return _JointGoals(torch.tensor(rows, dtype=torch.long), torch.tensor(scales, dtype=f64),
-                       torch.tensor(offsets, dtype=f64), torch.tensor(goals, dtype=f64))
+                       torch.tensor(offsets, dtype=f64), torch.tensor(goals, dtype=f64),
+                       torch.tensor(weights, dtype=f64))
 
 
 def _solve_slsqp(objective, x0: np.ndarray, lo: np.ndarray, hi: np.ndarray, cfg: MappingConfig) -> str:
@@ -166,31 +193,34 @@ def _solve_slsqp(objective, x0: np.ndarray, lo: np.ndarray, hi: np.ndarray, cfg:
 
 def map_grasp(human: HandModel, q_human: torch.Tensor, robot: HandModel, finger_map: dict[str, str] | None = None,
               cfg: MappingConfig = MappingConfig(), object_scale: float | None = None,
-              start: torch.Tensor | None = None) -> MappingResult:
+              start: torch.Tensor | None = None, finger_contact: dict[str, int] | None = None) -> MappingResult:
     """Map the human hand's (1, Jh) joints onto ``robot`` (HandModel); returns its (1, Ja) joints.
 
     ``object_scale`` (default the robot's ``object_scale``) scales the human task vectors, as the
     robot grasps the object scaled by that factor. ``start``: (1, Ja) robot joints SLSQP starts
-    from (clamped to the limits); default the direct joint mapping.
+    from (clamped to the limits); default the direct joint mapping. ``finger_contact``: the
+    demonstration's contact points per human finger, for ``cfg.free_finger_weight``.
     """
     t0 = time.perf_counter()
     dtype = torch.float64
     finger_map = finger_map if finger_map is not None else finger_assignment(robot)
     s = robot.spec.object_scale if object_scale is None else object_scale
-    task_vectors = _task_vectors(human, q_human.to(dtype), robot, finger_map, s)
+    task_vectors = _task_vectors(human, q_human.to(dtype), robot, finger_map, s, finger_contact,
+                                 cfg.free_finger_weight)
     human_canon = human.to_canonical(q_human.to(dtype))
-    goals = _joint_goals(human_canon, robot, finger_map)
+    goals = _joint_goals(human_canon, robot, finger_map, finger_contact, cfg.free_finger_weight)
     lo = np.asarray(robot.lower, dtype=np.float64)
     hi = np.asarray(robot.upper, dtype=np.float64)
 
     def terms(q: torch.Tensor):
         T = robot.forward_kinematics(q[None])
         F = -robot.keypoints(T)[0, task_vectors.robot_index]
-        task = torch.sqrt(((F - task_vectors.goal) * cfg.task_unit).pow(2).sum(-1) + cfg.smooth ** 2).sum()
+        distance = torch.sqrt(((F - task_vectors.goal) * cfg.task_unit).pow(2).sum(-1) + cfg.smooth ** 2)
+        task = (task_vectors.weight * distance).sum()
         if len(goals.index):
             full = robot.full_joint_angles(q[None])[0]
             canon = (full[goals.index] - goals.offset) / goals.scale
-            joint = torch.sqrt((canon - goals.goal).pow(2) + cfg.smooth ** 2).sum()
+            joint = (goals.weight * torch.sqrt((canon - goals.goal).pow(2) + cfg.smooth ** 2)).sum()
         else:
             joint = task.new_zeros(())
         return task, joint

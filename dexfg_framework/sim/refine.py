@@ -10,10 +10,11 @@ The object is static and the servos hold the optimised joints. Two ways in (``Re
   through the object). Closer to a real execution, but fingers that must thread through an opening
   get stopped on its rim.
 
-Optionally (``close_deg`` > 0, off by default) the fingers are then closed onto the object: each
-flexion servo's command moves towards the ``closed`` pose, up to ``close_deg`` degrees
-(``close_prismatic`` metres for a prismatic joint), and stops as soon as a link it moves touches the
-object, so a finger left just short of its contact region reaches it.
+Then (``close_deg`` > 0: 30 by default; 0, ``dexfg synth --close-deg 0``, is the paper's
+refinement) the fingers are closed onto the object: each flexion servo's command moves towards the
+``closed`` pose, up to ``close_deg`` degrees (``close_prismatic`` metres for a prismatic joint), and
+stops as soon as a link it moves touches the object, so a finger left just short of its contact
+region reaches it.
 
 The joints and palm pose it settles at are the refined grasp; the servo command that holds it is the
 optimised joints, or, after the closing step, the commands where each servo stopped (both kept in the
@@ -45,7 +46,7 @@ class RefineConfig:
     close_steps: int = 250
     settle_steps: int = 150
     timestep: float = 0.002
-    close_deg: float = 0.0  # the closing step's largest motion per flexion joint, degrees (0: no closing)
+    close_deg: float = 30.0  # the closing step's largest motion per flexion joint, degrees (0: no closing)
     close_prismatic: float = 0.01  # m, for prismatic joints
     close_contact_steps: int = 300
 

@@ -79,7 +79,8 @@ class SynthConfig:
 #: Settings added after datasets were made with this config, and the value that behaves as before.
 HASH_NEUTRAL: dict[tuple[str, ...], object] = {
     ("optim", "weights", "coverage"): 0.0, ("refinement", "close_deg"): 0.0,
-    ("refinement", "close_prismatic"): 0.01, ("refinement", "close_contact_steps"): 300}
+    ("refinement", "close_prismatic"): 0.01, ("refinement", "close_contact_steps"): 300,
+    ("mapping", "free_finger_weight"): 1.0}
 
 
 def pose_record(W: torch.Tensor) -> dict:
@@ -170,7 +171,8 @@ class Synthesizer:
             q = m.from_canonical(direct_joint_angles(human.to_canonical(self.demo_q), self.finger_map), torch.float64)
         else:
             cfg = self.cfg.mapping if init == "mapping" else replace(self.cfg.mapping, a2=0.0)
-            res = map_grasp(human, self.demo_q, m, self.finger_map, cfg)
+            res = map_grasp(human, self.demo_q, m, self.finger_map, cfg,
+                            finger_contact=finger_contact_counts(self.maps))
             q = res.q
             info.update({"cost_start": round(res.cost_start, 5), "cost": round(res.cost, 5),
                          "task_term": round(res.task_term, 5), "joint_term": round(res.joint_term, 5),
@@ -448,10 +450,11 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
                 init: str | None = None, refine: bool | None = None, seed: int | None = None,
                 off: tuple[str, ...] = (), planner: str | None = None, grasps: int | None = None,
                 refine_mode: str | None = None, weights: dict[str, float] | None = None,
-                close_deg: float | None = None) -> SynthConfig:
+                close_deg: float | None = None, free_finger_weight: float | None = None) -> SynthConfig:
     """A SynthConfig with CLI-style overrides (``off``: loss weights, or the paper's terms L_C, L_A,
     L_G, L_IP, L_SP, set to 0; ``weights``: loss weights by name, e.g. ``{"coverage": 30}``;
-    ``close_deg``: the refinement's closing step, degrees, 0 for none)."""
+    ``close_deg``: the refinement's closing step, degrees, 0 for none; ``free_finger_weight``: the
+    mapping's weight for the fingers that do not touch the object in the demonstration)."""
     off = tuple(w for name in off for w in LOSS_GROUPS.get(name, (name,)))
     optim = base.optim
     for flag, value, least in (("--steps", steps, 0), ("--seeds", seeds, 1), ("--seed", seed, 0)):
@@ -493,6 +496,10 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
         if not (0 <= close_deg <= 90):
             raise DexfgError(f"--close-deg {close_deg}: give 0 (no closing step) to 90 degrees")
         kw["refinement"] = replace(kw.get("refinement", base.refinement), close_deg=float(close_deg))
+    if free_finger_weight is not None:
+        if not (0 <= free_finger_weight <= 1):
+            raise DexfgError(f"--free-finger-weight {free_finger_weight}: give 0 to 1 (1: every finger alike)")
+        kw["mapping"] = replace(base.mapping, free_finger_weight=float(free_finger_weight))
     if grasps is not None:
         if grasps < 1:
             raise DexfgError(f"--grasps {grasps}: give at least 1")

@@ -58,3 +58,48 @@ def test_finger_rules_drop_and_stand_in():
     assert finger_assignment(gripper, {"index": 3, "middle": 10})["index"] == "middle"
     assert finger_assignment(gripper, {"index": 10, "middle": 3})["index"] == "index"
     assert finger_assignment(gripper, {})["thumb"] == "thumb"
+
+
+def test_free_finger_weight_scales_only_the_fingers_that_do_not_touch():
+    """Weight 1 is the paper's cost whatever the contact; below 1, the costs of the fingers with no
+    demo contact (here ring and little) shrink by that factor, those of the touching ones do not."""
+    human, q_h = _human_grasp()
+    robot = hand_model("shadow")
+    contact = {"thumb": 40, "index": 30, "middle": 12}
+    paper = map_grasp(human, q_h, robot, cfg=MappingConfig(free_finger_weight=1.0))
+    same = map_grasp(human, q_h, robot, cfg=MappingConfig(free_finger_weight=1.0), finger_contact=contact)
+    assert same.cost == pytest.approx(paper.cost, rel=1e-12)
+    assert torch.equal(same.q, paper.q)
+    free = MappingConfig(free_finger_weight=0.0, a1=1.0, a2=5.0)
+    zero = map_grasp(human, q_h, robot, cfg=free, finger_contact=contact, start=paper.q)
+    only = map_grasp(human, q_h, robot, cfg=MappingConfig(free_finger_weight=0.0),
+                     finger_contact={**contact, "ring": 1, "little": 1}, start=paper.q)
+    assert zero.cost_start < 0.95 * paper.cost, (zero.cost_start, paper.cost)  # free fingers left out
+    assert only.cost_start == pytest.approx(paper.cost, rel=1e-9)  # every finger touches: the paper's
+    free_joints = [j for j, e in robot.spec.joint_map.items() if e.canonical.split("_")[0] in ("ring", "little")]
+    moved = [abs(float(zero.q[0, robot.actuated_joint_names.index(j)] - paper.q[0, robot.actuated_joint_names.index(j)]))
+             for j in free_joints if j in robot.actuated_joint_names]
+    assert max(moved) < 1e-6  # with weight 0 nothing pulls the free fingers: they stay where they start
+
+
+def test_svh_pen_keeps_the_thumb_opposed_when_the_free_fingers_weigh_less():
+    """The SVH couples its ring and little fingers' palm cupping to the thumb opposition, so the
+    paper's cost (every finger alike) gives up the pen demo's opposed thumb (0.92 rad) for the
+    curled ring and little fingers, which do not touch the pen; weighted 0.2, they no longer win."""
+    from dexfg_framework.registry import get_registry
+    from dexfg_framework.retarget.mapping import finger_contact_counts
+    from dexfg_framework.contact.extract import extract_contact
+    from dexfg_framework.contact.demo import load_demo
+
+    registry = get_registry()
+    category = registry.category("pen")
+    demo = load_demo(category.demo_paths()[0], registry, category=category)
+    human, q_h, _ = demo.by_hand()
+    contact = finger_contact_counts(extract_contact(demo.object, demo.hand))
+    robot = hand_model("schunk_svh")
+    fm = finger_assignment(robot, contact)
+    opposition = robot.actuated_joint_names.index("right_hand_Thumb_Opposition")
+    paper = map_grasp(human, q_h, robot, fm, MappingConfig(free_finger_weight=1.0), finger_contact=contact)
+    weighted = map_grasp(human, q_h, robot, fm, MappingConfig(), finger_contact=contact)  # the default, 0.2
+    assert float(paper.q[0, opposition]) < 0.1
+    assert float(weighted.q[0, opposition]) > 0.6

@@ -156,8 +156,8 @@ def test_the_closing_step_closes_flexion_servos_only_and_stops_them_at_contact(m
     tgt = make_target(mug_synth.maps, mug_synth.demo.object, mug_synth.finger_map)
     W = mug_synth.demo.wrist.clone()
     W[0, :3, 3] += torch.as_tensor(0.01 * W[0, :3, 2].numpy())  # backed 1 cm off the mug
-    plain = refine_grasp(model, tgt.obj, q0, W)
-    closed = refine_grasp(model, tgt.obj, q0, W, replace(RefineConfig(), close_deg=30.0))
+    plain = refine_grasp(model, tgt.obj, q0, W, replace(RefineConfig(), close_deg=0.0))
+    closed = refine_grasp(model, tgt.obj, q0, W)  # the default, 30 degrees
     assert plain.command is None and closed.command is not None
     moved = (closed.command - q0.double())[0].numpy()
     direction = closing_direction(model)
@@ -300,8 +300,17 @@ def test_a_setting_added_later_keeps_the_config_hash_of_datasets_made_before_it(
 
     from dexfg_framework.synth.pipeline import HASH_NEUTRAL, config_with
 
+    def set_path(node, path, value):
+        if len(path) == 1:
+            return replace(node, **{path[0]: value})
+        return replace(node, **{path[0]: set_path(getattr(node, path[0]), path[1:], value)})
+
     cfg = config_with(grasps=5)
-    before = replace(cfg, optim=replace(cfg.optim, weights=replace(cfg.optim.weights, coverage=0.0)))
+    before = cfg  # every later setting at the value that behaves as before it existed
+    for path, neutral in HASH_NEUTRAL.items():
+        before = set_path(before, path, neutral)
+    # today's defaults (free-finger weight 0.2, closing step 30 degrees) are new settings: a new hash
+    assert cfg.hash() != before.hash()
     old = before.as_dict()
     for *parents, leaf in HASH_NEUTRAL:  # the settings as they were written before these existed
         node = old
