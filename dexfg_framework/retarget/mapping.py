@@ -104,6 +104,11 @@ def _rename_finger(joint: str, finger_map: dict[str, str]) -> str | None:
     return f"{finger_map[finger]}_{rest}"
 
 
+def _finger_weight(human_finger: str, finger_contact: dict[str, int] | None, free_finger_weight: float) -> float:
+    """1 for a human finger with demo contact (or when contact is not given), else ``free_finger_weight``."""
+    return 1.0 if finger_contact is None or finger_contact.get(human_finger, 0) > 0 else free_finger_weight
+
+
 @dataclass
 class _TaskVectors:
     """The task term's data: robot keypoint indices (P,), their goal vectors (P, 3), palm frame,
@@ -131,8 +136,8 @@ def _task_vectors(human: HandModel, q_human: torch.Tensor, robot: HandModel, fin
                   free_finger_weight: float = 1.0) -> _TaskVectors:
     """F_i of the paper: from each human fingertip/DIP the robot finger reproduces to the palm origin.
 
-    With ``finger_contact`` (demo contact points per human finger), the vectors of robot fingers
-    whose human finger has none are weighted ``free_finger_weight``, the others 1."""
+    Each vector is weighted by the human finger it copies (:func:`_finger_weight`: ``finger_contact``
+    holds the demo's contact points per human finger)."""
     with torch.no_grad():
         kp_h = human.keypoints(human.forward_kinematics(q_human))[0] * object_scale  # (Kh, 3) palm frame
     h_names = human.keypoint_names
@@ -145,16 +150,15 @@ def _task_vectors(human: HandModel, q_human: torch.Tensor, robot: HandModel, fin
     if not pairs:
         raise DexfgError(f"hand {robot.name!r}: no fingertip/DIP keypoint to retarget (keypoints "
                          f"{robot.keypoint_names}, finger map {finger_map})")
-    weight = [1.0 if finger_contact is None or finger_contact.get(h_names[p[1]].split("_", 1)[0], 0) > 0
-              else free_finger_weight for p in pairs]
+    weight = [_finger_weight(h_names[p[1]].split("_", 1)[0], finger_contact, free_finger_weight) for p in pairs]
     return _TaskVectors(torch.tensor([p[0] for p in pairs]), -kp_h[[p[1] for p in pairs]],
                         torch.tensor(weight, dtype=kp_h.dtype))
 
 
 def _joint_goals(human_canon: dict[str, float], robot: HandModel, finger_map: dict[str, str],
                  finger_contact: dict[str, int] | None = None, free_finger_weight: float = 1.0) -> _JointGoals:
-    """The human's canonical angles each robot joint in the joint map should copy, weighted as
-    :func:`_task_vectors` weights its finger."""
+    """The human's canonical angles each robot joint in the joint map should copy, each weighted by
+    its finger (:func:`_finger_weight`)."""
     rows, scales, offsets, goals, weights = [], [], [], [], []
     for joint, entry in robot.spec.joint_map.items():
         src = _rename_finger(entry.canonical, finger_map) if entry.canonical.split("_")[0] in canonical.FINGERS else None
@@ -164,8 +168,7 @@ def _joint_goals(human_canon: dict[str, float], robot: HandModel, finger_map: di
         scales.append(entry.scale)
         offsets.append(entry.offset)
         goals.append(human_canon[src])
-        touches = finger_contact is None or finger_contact.get(src.split("_", 1)[0], 0) > 0
-        weights.append(1.0 if touches else free_finger_weight)
+        weights.append(_finger_weight(src.split("_", 1)[0], finger_contact, free_finger_weight))
     f64 = torch.float64
     return _JointGoals(torch.tensor(rows, dtype=torch.long), torch.tensor(scales, dtype=f64),
                        torch.tensor(offsets, dtype=f64), torch.tensor(goals, dtype=f64),
