@@ -163,6 +163,10 @@ def test_a_resumed_run_into_a_damaged_dataset_keeps_every_record_once(damaged):
     (["--weight", "coverage=-1"], "--weight coverage=-1.0: give a finite number >= 0"),
     (["--weight", "coverage=nan"], "--weight coverage=nan: give a finite number >= 0"),
     (["--weight", "covrage=3"], "--weight covrage=3.0: not a loss weight"),
+    (["--close-deg", "-1"], "--close-deg -1.0: give 0 (no closing step) to 90 degrees"),
+    (["--close-deg", "nan"], "--close-deg nan: give 0"),
+    (["--free-finger-weight", "1.5"], "--free-finger-weight 1.5: give 0 to 1"),
+    (["--free-finger-weight", "nan"], "--free-finger-weight nan: give 0 to 1"),
 ])
 def test_bad_numbers_exit_2_and_write_nothing(tmp_path, args, message):
     out = tmp_path / "out"
