@@ -128,7 +128,10 @@ def interleaved_rounds(args, cfg: SynthConfig) -> None:
     def baseline_pass() -> float:
         server.stdin.write("run\n")
         server.stdin.flush()
-        result = json.loads(server.stdout.readline())
+        line = server.stdout.readline()
+        if not line:
+            raise SystemExit(f"bench_synth: the baseline tree {tree} stopped (its error is above)")
+        result = json.loads(line)
         if not result["module"].startswith(tree):
             raise SystemExit(f"bench_synth: the baseline ran {result['module']}, not the tree {tree}")
         return result["wall"]
