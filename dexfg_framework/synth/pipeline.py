@@ -129,7 +129,8 @@ class Synthesizer:
         #: the demonstrating HandModel, its (1, Jh) joints and (1, 4, 4) palm pose (object frame)
         self.human, self.demo_q, self.demo_wrist = self.demo.by_hand()
         self.maps = extract_contact(self.demo.object, self.demo.hand)
-        self.finger_map = finger_assignment(self.model, finger_contact_counts(self.maps))
+        self.finger_contact = finger_contact_counts(self.maps)  # demo contact points per human finger
+        self.finger_map = finger_assignment(self.model, self.finger_contact)
         self._corr = None
         self._planner = None
         self._initial: dict = {}  # init -> the initial grasp (object-independent)
@@ -172,7 +173,7 @@ class Synthesizer:
         else:
             cfg = self.cfg.mapping if init == "mapping" else replace(self.cfg.mapping, a2=0.0)
             res = map_grasp(human, self.demo_q, m, self.finger_map, cfg,
-                            finger_contact=finger_contact_counts(self.maps))
+                            finger_contact=self.finger_contact)
             q = res.q
             info.update({"cost_start": round(res.cost_start, 5), "cost": round(res.cost, 5),
                          "task_term": round(res.task_term, 5), "joint_term": round(res.joint_term, 5),
