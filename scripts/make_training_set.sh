@@ -8,10 +8,12 @@
 #   bash scripts/make_training_set.sh OUT [HAND ...]     # default hands: allegro schunk_svh shadow
 #                                                          # hit_dlr_ii barrett parallel_gripper
 # Settings through the environment: WORKERS (local worker processes, default 2), GRASPS (5),
-# SEEDS (5), STEPS (200), CATEGORIES (all ten built-in), FREE_FINGER_WEIGHT (1) and CLOSE_DEG (0).
-# The last two keep the committed training set's settings (the paper's mapping, no closing step;
-# `dexfg synth` defaults to 0.2 and 30 since), so that it resumes with the same config hash; a new
-# set made with today's defaults: FREE_FINGER_WEIGHT=0.2 CLOSE_DEG=30 and another OUT.
+# SEEDS (5), STEPS (200), CATEGORIES (all ten built-in), FREE_FINGER_WEIGHT (1), CLOSE_DEG (0) and
+# CATEGORY_WEIGHTS (0). The last three keep the committed training set's settings (the paper's
+# mapping, no closing step, the paper's loss weights for every category; `dexfg synth` defaults to
+# 0.2, 30 and each category's own weights since), so that it resumes with the same config hash; a
+# new set made with today's defaults: FREE_FINGER_WEIGHT=0.2 CLOSE_DEG=30 CATEGORY_WEIGHTS=1 and
+# another OUT.
 # Stop it at any time; run it again to resume.
 set -euo pipefail
 out=${1:?usage: make_training_set.sh OUT [HAND ...]}; shift
@@ -20,11 +22,13 @@ categories=${CATEGORIES:-mug knife hammer pen key scissors spray_bottle camera f
 here=$(cd "$(dirname "$0")/.." && pwd)
 dexfg=${DEXFG:-$here/.venv/bin/dexfg}
 workers=${WORKERS:-2}
+paper_weights=--paper-weights
+[ "${CATEGORY_WEIGHTS:-0}" = 1 ] && paper_weights=
 for hand in $hands; do
   for category in $categories; do
     "$dexfg" synth --hand "$hand" --category "$category" --split train --grasps "${GRASPS:-5}" \
       --seeds "${SEEDS:-5}" --steps "${STEPS:-200}" --free-finger-weight "${FREE_FINGER_WEIGHT:-1}" \
-      --close-deg "${CLOSE_DEG:-0}" --threads 1 --executor local --workers "$workers" \
+      --close-deg "${CLOSE_DEG:-0}" $paper_weights --threads 1 --executor local --workers "$workers" \
       --out "$out/$hand/$category"
     "$dexfg" eval "$out/$hand/$category" --workers "$workers" --threads 1 > /dev/null
   done

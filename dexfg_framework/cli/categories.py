@@ -90,6 +90,7 @@ def cmd_show(args) -> int:
         weights[kind] = entry
     info["weights"] = weights
     info["shape_training"] = dict(cat.spec.shape_training)
+    info["synthesis"] = cat.spec.synthesis.model_dump() if cat.spec.synthesis else None
     if args.render:
         from dexfg_framework.objects.render import render_object
 
@@ -116,6 +117,9 @@ def cmd_show(args) -> int:
         print(f"  weights.{kind}: {w['file']}{made_by}")
     if info["shape_training"]:
         print(f"  shape_training: {info['shape_training']}")
+    if info["synthesis"]:
+        print(f"  synthesis.weights (over the paper's; `dexfg synth --paper-weights` leaves them out): "
+              f"{info['synthesis']['weights']}")
     if args.render:
         print(f"  wrote {args.render}")
     return 0

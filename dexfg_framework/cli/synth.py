@@ -29,6 +29,9 @@ def add_parser(sub) -> None:
                    help="loss terms (L_C, L_A, L_G, L_IP, L_SP) or weights set to 0 (ablations)")
     s.add_argument("--weight", nargs="+", default=(), metavar="NAME=VALUE",
                    help="loss weights by name (LossWeights), e.g. coverage=30 (each region covered by its segment)")
+    s.add_argument("--paper-weights", action="store_true",
+                   help="the paper's loss weights, without the category's own (synthesis.weights in its "
+                        "category.yaml, e.g. the pen's gesture weight; `dexfg categories show C` lists them)")
     s.add_argument("--no-refine", action="store_true", help="skip the MuJoCo refinement")
     s.add_argument("--refine-mode", choices=["reset", "approach"], default=None,
                    help="reset: the grasp placed and resolved by MuJoCo (default); approach: backed off, moved in, closed")
@@ -87,22 +90,27 @@ def cmd_synth(args) -> int:
     from dexfg_framework.cli.common import registry
     from dexfg_framework.synth.dataset import WriterLock, check_output_folder
     from dexfg_framework.synth.executors import check_executor
-    from dexfg_framework.synth.pipeline import config_with, instance_list, resolve_device, synthesize
+    from dexfg_framework.synth.pipeline import (category_weights, config_with, instance_list, resolve_device,
+                                                synthesize)
 
-    cfg = config_with(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
-                      seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
-                      refine_mode=args.refine_mode, weights=weight_arguments(args.weight),
-                      close_deg=args.close_deg, free_finger_weight=args.free_finger_weight)
+    settings = dict(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
+                    seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
+                    refine_mode=args.refine_mode, weights=weight_arguments(args.weight),
+                    close_deg=args.close_deg, free_finger_weight=args.free_finger_weight)
+    config_with(**settings)  # the arguments checked before anything else
     # --out first: a file, an uncreatable path, another run's dataset or a second writer is refused
     # before the registry, the hand and the category are loaded
     device = resolve_device(args.device)
     check_executor(args.executor, args.workers, args.address)
-    check_output_folder(args.out, {"category": args.category, "config_hash": cfg.hash()})
+    check_output_folder(args.out, {"category": args.category})
     lock = WriterLock(args.out).acquire()
     try:
         apply_threads(args)
         reg = registry("categories")
         cat = reg.category(args.category)
+        # the category's own weights under the command line's; the config (and its hash) is then final
+        cfg = config_with(category_weights=None if args.paper_weights else category_weights(cat), **settings)
+        check_output_folder(args.out, {"category": args.category, "config_hash": cfg.hash()})
         reg.hand(args.hand)  # a clear error for an unknown hand before any work
         if args.planner:
             reg.planner(args.planner)

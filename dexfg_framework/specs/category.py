@@ -104,6 +104,23 @@ class MassSpec(StrictModel):
     source: str = Field(min_length=1, description="where the figure comes from (a dataset's table, a product's spec)")
 
 
+class SynthesisSpec(StrictModel):
+    """Loss weights this category's grasps are optimised with by default, over the paper's (a
+    category whose demonstration needs something the paper's weights lose, e.g. a tripod gesture);
+    ``dexfg synth --weight`` overrides them and ``--paper-weights`` leaves them out."""
+
+    weights: dict[str, float] = Field(min_length=1, description="loss weight name -> value (LossWeights' names)")
+    why: str = Field(min_length=1, description="what they fix and how they were chosen (the measurement)")
+
+    @field_validator("weights")
+    @classmethod
+    def _finite(cls, weights: dict[str, float]) -> dict[str, float]:
+        bad = {k: v for k, v in weights.items() if not (math.isfinite(v) and v >= 0)}
+        if bad:
+            raise ValueError(f"weights {bad}: give finite numbers >= 0")
+        return weights
+
+
 class CategorySpec(StrictModel):
     """``category.yaml``."""
 
@@ -123,6 +140,7 @@ class CategorySpec(StrictModel):
                                                            "(e.g. w_warp, warp_prior), over the defaults")
     mass: MassSpec | None = Field(None, description="every instance weighs this in the simulated protocols, "
                                                    "whatever its size; without it, solid at the protocol's density")
+    synthesis: SynthesisSpec | None = Field(None, description="the category's loss weights over the paper's")
     source: str = ""
 
     @model_validator(mode="after")

@@ -447,12 +447,28 @@ LOSS_GROUPS = {
 }
 
 
+def category_weights(category) -> dict[str, float]:
+    """A category's own loss weights (``synthesis.weights`` in its category.yaml; {} without), their
+    names checked against :class:`LossWeights`."""
+    spec = category.spec.synthesis
+    if spec is None:
+        return {}
+    bad = [n for n in spec.weights if n not in LossWeights.__dataclass_fields__]
+    if bad:
+        raise DexfgError(f"{category.folder / 'category.yaml'}: synthesis.weights: {', '.join(bad)} "
+                         f"{'is' if len(bad) == 1 else 'are'} not a loss weight (have "
+                         f"{', '.join(LossWeights.__dataclass_fields__)})")
+    return {n: float(v) for n, v in spec.weights.items()}
+
+
 def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, seeds: int | None = None,
                 init: str | None = None, refine: bool | None = None, seed: int | None = None,
                 off: tuple[str, ...] = (), planner: str | None = None, grasps: int | None = None,
                 refine_mode: str | None = None, weights: dict[str, float] | None = None,
-                close_deg: float | None = None, free_finger_weight: float | None = None) -> SynthConfig:
-    """A SynthConfig with CLI-style overrides (``off``: loss weights, or the paper's terms L_C, L_A,
+                close_deg: float | None = None, free_finger_weight: float | None = None,
+                category_weights: dict[str, float] | None = None) -> SynthConfig:
+    """A SynthConfig with CLI-style overrides (``category_weights``: a category's own loss weights,
+    :func:`category_weights`, applied first; ``off``: loss weights, or the paper's terms L_C, L_A,
     L_G, L_IP, L_SP, set to 0; ``weights``: loss weights by name, e.g. ``{"coverage": 30}``;
     ``close_deg``: the refinement's closing step, degrees, 0 for none; ``free_finger_weight``: the
     mapping's weight for the fingers that do not touch the object in the demonstration)."""
@@ -461,6 +477,8 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
     for flag, value, least in (("--steps", steps, 0), ("--seeds", seeds, 1), ("--seed", seed, 0)):
         if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < least):
             raise DexfgError(f"{flag} {value!r}: give a whole number >= {least}")
+    if category_weights:
+        optim = replace(optim, weights=replace(optim.weights, **category_weights))
     if steps is not None:
         optim = replace(optim, steps=steps)
     if seeds is not None:

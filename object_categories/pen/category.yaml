@@ -17,4 +17,11 @@ keypoints: [tip, cap_end_center, clip_top, clip_base, grip_top, grip_bottom]
 regions: [tip, grip, barrel, clip, cap_end]
 demos: [demos/use.demo.yaml]
 weights: {shape_model: weights/shape_model.safetensors}
+synthesis:   # over the paper's loss weights; `dexfg synth --paper-weights` leaves them out
+  weights: {lambda3: 20}
+  why: >-
+    The tripod: with the paper's joint-consistency weight (lambda3 5) the contact terms pull the
+    thumb out of its opposition and the fingers onto the pen's side, and the lift turns the pen out.
+    lambda3 20 holds the mapped gesture. Chosen on training instances 0-5 (30 grasps a hand, SR):
+    Schunk SVH 0.27 -> 0.90 (10: 0.40), Allegro 0.67 -> 0.90 (docs/evaluation/failures.md).
 shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md

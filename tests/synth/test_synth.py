@@ -330,3 +330,49 @@ def test_a_weight_given_on_the_command_line_is_the_one_the_dataset_records(tmp_p
     assert r.returncode == 0, r.stderr
     weights = json.loads((out / "manifest.json").read_text())["config"]["optim"]["weights"]
     assert weights["coverage"] == 30.0 and weights["lambda3"] == 2.5
+
+
+def test_a_categorys_own_weights_come_first_then_off_then_the_command_line():
+    from dexfg_framework.synth.pipeline import config_with
+
+    paper = config_with().optim.weights
+    own = config_with(category_weights={"lambda3": 20.0}).optim.weights
+    assert own.lambda3 == 20.0 and paper.lambda3 == LossWeights().lambda3
+    assert config_with(category_weights={"lambda3": 20.0}, weights={"lambda3": 7.0}).optim.weights.lambda3 == 7.0
+    assert config_with(category_weights={"lambda3": 20.0}, off=("L_G",)).optim.weights.lambda3 == 0.0
+    assert config_with(category_weights={"lambda3": 20.0}).hash() != config_with().hash()
+
+
+def test_a_category_weight_that_is_not_a_loss_weight_names_its_file_and_field(tmp_path):
+    from types import SimpleNamespace
+
+    import yaml
+    from pydantic import ValidationError
+
+    from dexfg_framework.errors import DexfgError
+    from dexfg_framework.specs.category import CategorySpec
+    from dexfg_framework.synth.pipeline import category_weights
+
+    raw = yaml.safe_load((ROOT / "object_categories" / "pen" / "category.yaml").read_text())
+    assert raw["synthesis"]["weights"] == {"lambda3": 20}  # the pen's tripod (docs/evaluation/failures.md)
+    raw["synthesis"]["weights"] = {"lamda3": 20}
+    cat = SimpleNamespace(spec=CategorySpec.model_validate(raw), folder=tmp_path)
+    with pytest.raises(DexfgError, match=r"category.yaml: synthesis.weights: lamda3 is not a loss weight"):
+        category_weights(cat)
+    raw["synthesis"]["weights"] = {"lambda3": -1}
+    with pytest.raises(ValidationError, match="give finite numbers >= 0"):
+        CategorySpec.model_validate(raw)
+
+
+def test_dexfg_synth_uses_the_categorys_weights_unless_told_the_papers(tmp_path):
+    base = ["synth", "--hand", "parallel_gripper", "--category", "pen", "--instances", "0", "--steps", "1",
+            "--seeds", "1", "--no-refine", "--threads", "1"]
+    for flags, lambda3 in (([], 20.0), (["--paper-weights"], LossWeights().lambda3),
+                           (["--weight", "lambda3=9"], 9.0)):
+        out = tmp_path / f"ds{len(flags)}"
+        r = run_dexfg([*base, *flags, "--out", str(out)])
+        assert r.returncode == 0, r.stderr
+        assert json.loads((out / "manifest.json").read_text())["config"]["optim"]["weights"]["lambda3"] == lambda3
+    # a dataset made with the category's weights does not resume under the paper's
+    r = run_dexfg([*base, "--paper-weights", "--out", str(tmp_path / "ds0")])
+    assert r.returncode == 2 and "config_hash" in r.stderr
