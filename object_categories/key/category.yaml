@@ -16,4 +16,12 @@ keypoints: [blade_tip, shoulder_top, bow_end, hole_edge, bow_top_face_center]
 regions: [bow, blade]
 demos: [demos/use.demo.yaml]
 weights: {shape_model: weights/shape_model.safetensors}
+synthesis:   # over the paper's loss weights; `dexfg synth --paper-weights` leaves them out
+  weights: {anchor: 5}
+  why: >-
+    The lateral pinch: the thumb's pad presses the key's bow against the index finger's side, a
+    side contact the paper's anchor alignment (L_A) asks for. With its weight 1 the contact terms
+    win and the key is held by fingertips that let it turn out in the lift; anchor 5 keeps the
+    side contact. Chosen on training instances 0-5 (30 grasps a hand, SR): Schunk SVH 0.20 -> 0.83,
+    Allegro 0.90 -> 1.00 (docs/evaluation/failures.md).
 shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md

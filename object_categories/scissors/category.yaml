@@ -16,4 +16,10 @@ keypoints: [blade_tip, pivot_top, thumb_ring_inner, thumb_ring_outer, finger_rin
 regions: [thumb_ring, finger_ring, blades, pivot]
 demos: [demos/use.demo.yaml]
 weights: {shape_model: weights/shape_model.safetensors}
+synthesis:   # over the paper's loss weights; `dexfg synth --paper-weights` leaves them out
+  weights: {anchor: 5}
+  why: >-
+    The anchor alignment (L_A, the demonstration's side contacts) weighed 5 instead of the paper's 1.
+    Why it lifts the scissors was not taken apart; measured on training instances 0-5 (30 grasps a
+    hand, SR): Schunk SVH 0.37 -> 0.67, Allegro 1.00 -> 1.00 (docs/evaluation/failures.md).
 shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md
