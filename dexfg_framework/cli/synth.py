@@ -108,8 +108,10 @@ def cmd_synth(args) -> int:
         apply_threads(args)
         reg = registry("categories")
         cat = reg.category(args.category)
-        # the category's own weights under the command line's; the config (and its hash) is then final
-        cfg = config_with(category_weights=None if args.paper_weights else category_weights(cat), **settings)
+        # the category's own weights (DexFG's optimisation only, not a baseline planner's) under the
+        # command line's; the config (and its hash) is then final
+        own = None if args.paper_weights or args.planner not in (None, "dexfg") else category_weights(cat)
+        cfg = config_with(category_weights=own, **settings)
         check_output_folder(args.out, {"category": args.category, "config_hash": cfg.hash()})
         reg.hand(args.hand)  # a clear error for an unknown hand before any work
         if args.planner:

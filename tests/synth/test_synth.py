@@ -376,3 +376,12 @@ def test_dexfg_synth_uses_the_categorys_weights_unless_told_the_papers(tmp_path)
     # a dataset made with the category's weights does not resume under the paper's
     r = run_dexfg([*base, "--paper-weights", "--out", str(tmp_path / "ds0")])
     assert r.returncode == 2 and "config_hash" in r.stderr
+
+
+def test_a_baseline_planner_does_not_take_the_categorys_weights(tmp_path):
+    out = tmp_path / "dexpilot"
+    r = run_dexfg(["synth", "--hand", "allegro", "--category", "pen", "--instances", "0", "--planner", "dexpilot",
+                   "--no-refine", "--threads", "1", "--out", str(out)])
+    assert r.returncode == 0, r.stderr
+    assert json.loads((out / "manifest.json").read_text())["config"]["optim"]["weights"]["lambda3"] == \
+        LossWeights().lambda3
