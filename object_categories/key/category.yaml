@@ -23,5 +23,6 @@ synthesis:   # over the paper's loss weights; `dexfg synth --paper-weights` leav
     side contact the paper's anchor alignment (L_A) asks for. With its weight 1 the contact terms
     win and the key is held by fingertips that let it turn out in the lift; anchor 5 keeps the
     side contact. Chosen on training instances 0-5 (30 grasps a hand, SR): Schunk SVH 0.20 -> 0.83,
-    Allegro 0.90 -> 1.00 (docs/evaluation/failures.md).
+    Allegro 0.90 -> 1.00; on all 36 training instances the SVH 0.17 -> 0.79
+    (docs/evaluation/failures.md).
 shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md

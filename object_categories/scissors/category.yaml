@@ -21,5 +21,6 @@ synthesis:   # over the paper's loss weights; `dexfg synth --paper-weights` leav
   why: >-
     The anchor alignment (L_A, the demonstration's side contacts) weighed 5 instead of the paper's 1.
     Why it lifts the scissors was not taken apart; measured on training instances 0-5 (30 grasps a
-    hand, SR): Schunk SVH 0.37 -> 0.67, Allegro 1.00 -> 1.00 (docs/evaluation/failures.md).
+    hand, SR): Schunk SVH 0.37 -> 0.67, Allegro 1.00 -> 1.00; on all 36 training instances the SVH 0.37 -> 0.71
+    (docs/evaluation/failures.md).
 shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md
