@@ -81,14 +81,15 @@ def _synth_job(job):
 
     torch.set_num_threads(1)
     from dexfg_framework.registry import get_registry
-    from dexfg_framework.synth.pipeline import category_weights, config_with, synthesize
+    from dexfg_framework.optim.losses import category_weights
+    from dexfg_framework.synth.pipeline import config_with, synthesize
 
     planner, hand, off, refine, *overrides = ROWS[row]
     t0 = time.perf_counter()
     cat = get_registry().category(category)
-    # DexFG's rows with the category's own loss weights (as `dexfg synth`); the baselines do not optimise them
-    own = category_weights(cat) if planner == "dexfg" else None
-    cfg = config_with(planner=planner, grasps=grasps, refine=refine, off=off, category_weights=own,
+    # DexFG's rows with the category's own loss weights, as `dexfg synth` (the baselines get none)
+    cfg = config_with(planner=planner, grasps=grasps, refine=refine, off=off,
+                      category_weights=category_weights(cat, planner),
                       **(overrides[0] if overrides else {}))
     test = list(cat.spec.split.test)[:instances]
     try:

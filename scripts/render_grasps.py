@@ -36,20 +36,24 @@ def main(argv=None) -> int:
     if args.labels and len(args.labels) != len(args.grasps):
         ap.error(f"--labels: give {len(args.grasps)} labels, one per grasp")
     evaluators: dict[tuple[str, str], GraspEvaluator] = {}
+    datasets: dict[str, tuple[dict, dict]] = {}  # folder -> (key -> record, key -> stored result)
     items = []
     for n, item in enumerate(args.grasps):
         folder, sep, key = item.rpartition(":")
         if not sep:
             ap.error(f"{item!r}: give DIR:KEY")
-        ds = GraspDataset.open(folder)
-        record = next((r for r in ds.records() if r["key"] == key), None)
-        if record is None:
+        if folder not in datasets:
+            datasets[folder] = ({r["key"]: r for r in GraspDataset.open(folder).records()},
+                                stored_results(Path(folder) / EVAL_FILE, EvalConfig().hash()))
+        records, results = datasets[folder]
+        if key not in records:
             ap.error(f"{folder}: no record {key!r}")
-        assert record is not None
-        ev = evaluators.setdefault((record["hand"], record["category"]),
-                                   GraspEvaluator(record["hand"], record["category"]))
+        record = records[key]
+        if (record["hand"], record["category"]) not in evaluators:
+            evaluators[record["hand"], record["category"]] = GraspEvaluator(record["hand"], record["category"])
+        ev = evaluators[record["hand"], record["category"]]
         q, W, _, which = final_grasp(ev.model, record)
-        result = stored_results(Path(folder) / EVAL_FILE, EvalConfig().hash()).get(key)
+        result = results.get(key)
         outcome = "" if result is None else (" held" if result["success"] else f" lost in {result['failed_phase']}")
         label = args.labels[n] if args.labels else Path(folder).name
         items.append((f"{label}\n{key} ({which}){outcome}", ev.target(record["instance"]).obj,

@@ -90,8 +90,8 @@ def cmd_synth(args) -> int:
     from dexfg_framework.cli.common import registry
     from dexfg_framework.synth.dataset import WriterLock, check_output_folder
     from dexfg_framework.synth.executors import check_executor
-    from dexfg_framework.synth.pipeline import (category_weights, config_with, instance_list, resolve_device,
-                                                synthesize)
+    from dexfg_framework.optim.losses import category_weights
+    from dexfg_framework.synth.pipeline import config_with, instance_list, resolve_device, synthesize
 
     settings = dict(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
                     seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
@@ -108,9 +108,8 @@ def cmd_synth(args) -> int:
         apply_threads(args)
         reg = registry("categories")
         cat = reg.category(args.category)
-        # the category's own weights (DexFG's optimisation only, not a baseline planner's) under the
-        # command line's; the config (and its hash) is then final
-        own = None if args.paper_weights or args.planner not in (None, "dexfg") else category_weights(cat)
+        # the category's own weights under the command line's; the config (and its hash) is then final
+        own = None if args.paper_weights else category_weights(cat, args.planner)
         cfg = config_with(category_weights=own, **settings)
         check_output_folder(args.out, {"category": args.category, "config_hash": cfg.hash()})
         reg.hand(args.hand)  # a clear error for an unknown hand before any work

@@ -36,6 +36,7 @@ from typing import TYPE_CHECKING
 import torch
 
 from dexfg_framework.contact.extract import contact_value
+from dexfg_framework.errors import DexfgError
 from dexfg_framework.geometry.distance import set_distance
 from dexfg_framework.geometry.transforms import rotation_angle
 from dexfg_framework.optim.target import TargetBatch
@@ -68,6 +69,21 @@ class LossWeights:
     def without(self, *names: str) -> LossWeights:
         """A copy with the named weights set to 0 (ablations)."""
         return replace(self, **{n: 0.0 for n in names})
+
+
+def category_weights(category, planner: str | None = "dexfg") -> dict[str, float]:
+    """A category's own loss weights (``synthesis.weights`` in its category.yaml) for ``planner``'s
+    optimisation: {} without them, or for a planner other than DexFG's (None: the default, DexFG's),
+    which does not optimise these losses. Their names are checked against :class:`LossWeights`."""
+    spec = category.spec.synthesis
+    if spec is None or planner not in (None, "dexfg"):
+        return {}
+    bad = [n for n in spec.weights if n not in LossWeights.__dataclass_fields__]
+    if bad:
+        raise DexfgError(f"{category.folder / 'category.yaml'}: synthesis.weights: {', '.join(bad)} "
+                         f"{'is' if len(bad) == 1 else 'are'} not a loss weight (have "
+                         f"{', '.join(LossWeights.__dataclass_fields__)})")
+    return dict(spec.weights)
 
 
 def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target: GraspTarget | TargetBatch,

@@ -9,7 +9,7 @@ import numpy as np
 from dexfg_framework.contact.demo import load_demo
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.objects.category import CATEGORY_FILE, CategoryExtension, check_category_folder, extended
-from dexfg_framework.optim.losses import LossWeights
+from dexfg_framework.optim.losses import category_weights
 from dexfg_framework.registry.manager import Registry
 from dexfg_framework.shape.train import train_config_for
 from dexfg_framework.shape.model import category_shape_model
@@ -40,11 +40,11 @@ def check_category(folder: Path | str, reg: Registry) -> list[str]:
         indices = list(range(cat.n_instances - n_added, cat.n_instances))
         demos = cat.demo_paths()[len(cat.demo_paths()) - n_demos:]
     assert indices is not None
-    if not isinstance(cat, CategoryExtension) and cat.spec.synthesis is not None:
-        bad = [n for n in cat.spec.synthesis.weights if n not in LossWeights.__dataclass_fields__]
-        if bad:
-            problems.append(f"{Path(folder) / 'category.yaml'}: synthesis.weights: {', '.join(bad)} not a loss "
-                            f"weight (have {', '.join(LossWeights.__dataclass_fields__)})")
+    if not isinstance(cat, CategoryExtension):
+        try:
+            category_weights(cat)
+        except DexfgError as e:
+            problems.append(str(e))
     for i in indices:
         try:
             obj = cat.instance(i)

@@ -351,7 +351,7 @@ def synthesize(hand: str, category: str, out: str | Path, instances: list | None
     given) and ``meshes`` (objects from files, :func:`~dexfg_framework.objects.mesh.mesh_instance`:
     each copied into the dataset's ``objects/``) into the dataset ``out``. ``config`` is used as
     given: a category's own loss weights come in through ``config_with(category_weights=
-    category_weights(cat))``, as ``dexfg synth`` makes it.
+    optim.losses.category_weights(cat))``, as ``dexfg synth`` makes it.
 
     ``out`` is checked and its writer lock taken before any setup work (a second writer, a file, an
     uncreatable path or another run's dataset is refused at once; ``lock``: a
@@ -449,20 +449,6 @@ LOSS_GROUPS = {
 }
 
 
-def category_weights(category) -> dict[str, float]:
-    """A category's own loss weights (``synthesis.weights`` in its category.yaml; {} without), their
-    names checked against :class:`LossWeights`."""
-    spec = category.spec.synthesis
-    if spec is None:
-        return {}
-    bad = [n for n in spec.weights if n not in LossWeights.__dataclass_fields__]
-    if bad:
-        raise DexfgError(f"{category.folder / 'category.yaml'}: synthesis.weights: {', '.join(bad)} "
-                         f"{'is' if len(bad) == 1 else 'are'} not a loss weight (have "
-                         f"{', '.join(LossWeights.__dataclass_fields__)})")
-    return {n: float(v) for n, v in spec.weights.items()}
-
-
 def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, seeds: int | None = None,
                 init: str | None = None, refine: bool | None = None, seed: int | None = None,
                 off: tuple[str, ...] = (), planner: str | None = None, grasps: int | None = None,
@@ -470,7 +456,7 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
                 close_deg: float | None = None, free_finger_weight: float | None = None,
                 category_weights: dict[str, float] | None = None) -> SynthConfig:
     """A SynthConfig with CLI-style overrides (``category_weights``: a category's own loss weights,
-    :func:`category_weights`, applied first; ``off``: loss weights, or the paper's terms L_C, L_A,
+    :func:`~dexfg_framework.optim.losses.category_weights`, applied first; ``off``: loss weights, or the paper's terms L_C, L_A,
     L_G, L_IP, L_SP, set to 0; ``weights``: loss weights by name, e.g. ``{"coverage": 30}``;
     ``close_deg``: the refinement's closing step, degrees, 0 for none; ``free_finger_weight``: the
     mapping's weight for the fingers that do not touch the object in the demonstration)."""

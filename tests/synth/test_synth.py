@@ -351,7 +351,7 @@ def test_a_category_weight_that_is_not_a_loss_weight_names_its_file_and_field(tm
 
     from dexfg_framework.errors import DexfgError
     from dexfg_framework.specs.category import CategorySpec
-    from dexfg_framework.synth.pipeline import category_weights
+    from dexfg_framework.optim.losses import category_weights
 
     raw = yaml.safe_load((ROOT / "object_categories" / "pen" / "category.yaml").read_text())
     assert raw["synthesis"]["weights"] == {"lambda3": 20}  # the pen's tripod (docs/evaluation/failures.md)
