@@ -89,7 +89,7 @@ def _synth_job(job):
     cat = get_registry().category(category)
     # DexFG's rows with the category's own loss weights, as `dexfg synth` (the baselines get none)
     cfg = config_with(planner=planner, grasps=grasps, refine=refine, off=off,
-                      category_weights=category_weights(cat, planner),
+                      category_weights=category_weights(cat, planner, hand),
                       **(overrides[0] if overrides else {}))
     test = list(cat.spec.split.test)[:instances]
     try:

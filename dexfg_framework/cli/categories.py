@@ -118,8 +118,12 @@ def cmd_show(args) -> int:
     if info["shape_training"]:
         print(f"  shape_training: {info['shape_training']}")
     if info["synthesis"]:
-        print(f"  synthesis.weights (over the paper's; `dexfg synth --paper-weights` leaves them out): "
-              f"{info['synthesis']['weights']}")
+        if info["synthesis"]["weights"]:
+            print(f"  synthesis.weights (over the paper's; `dexfg synth --paper-weights` leaves them out): "
+                  f"{info['synthesis']['weights']}")
+        for hand, weights in info["synthesis"]["hands"].items():
+            print(f"  synthesis.hands.{hand} (over the paper's and the category's, for {hand} only; "
+                  f"`--paper-weights` leaves them out): {weights}")
     if args.render:
         print(f"  wrote {args.render}")
     return 0

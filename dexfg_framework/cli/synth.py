@@ -109,7 +109,7 @@ def cmd_synth(args) -> int:
         reg = registry("categories")
         cat = reg.category(args.category)
         # the category's own weights under the command line's; the config (and its hash) is then final
-        own = None if args.paper_weights else category_weights(cat, args.planner)
+        own = None if args.paper_weights else category_weights(cat, args.planner, args.hand)
         cfg = config_with(category_weights=own, **settings)
         check_output_folder(args.out, {"category": args.category, "config_hash": cfg.hash()})
         reg.hand(args.hand)  # a clear error for an unknown hand before any work

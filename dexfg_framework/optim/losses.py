@@ -71,19 +71,23 @@ class LossWeights:
         return replace(self, **{n: 0.0 for n in names})
 
 
-def category_weights(category, planner: str | None = "dexfg") -> dict[str, float]:
-    """A category's own loss weights (``synthesis.weights`` in its category.yaml) for ``planner``'s
-    optimisation: {} without them, or for a planner other than DexFG's (None: the default, DexFG's),
-    which does not optimise these losses. Their names are checked against :class:`LossWeights`."""
+def category_weights(category, planner: str | None = "dexfg", hand: str | None = None) -> dict[str, float]:
+    """A category's own loss weights for ``planner``'s optimisation of ``hand``'s grasps: its
+    category.yaml's ``synthesis.weights``, then ``synthesis.hands[hand]`` over them; {} without
+    them, or for a planner other than DexFG's (None: the default, DexFG's), which does not optimise
+    these losses. Every name (every hand's too, ``hand`` or not) is checked against
+    :class:`LossWeights`."""
     spec = category.spec.synthesis
     if spec is None or planner not in (None, "dexfg"):
         return {}
-    bad = [n for n in spec.weights if n not in LossWeights.__dataclass_fields__]
-    if bad:
-        raise DexfgError(f"{category.folder / 'category.yaml'}: synthesis.weights: {', '.join(bad)} "
-                         f"{'is' if len(bad) == 1 else 'are'} not a loss weight (have "
-                         f"{', '.join(LossWeights.__dataclass_fields__)})")
-    return dict(spec.weights)
+    fields = LossWeights.__dataclass_fields__
+    for where, weights in [("synthesis.weights", spec.weights)] + [
+            (f"synthesis.hands.{h}", w) for h, w in spec.hands.items()]:
+        bad = [n for n in weights if n not in fields]
+        if bad:
+            raise DexfgError(f"{category.folder / 'category.yaml'}: {where}: {', '.join(bad)} "
+                             f"{'is' if len(bad) == 1 else 'are'} not a loss weight (have {', '.join(fields)})")
+    return {**spec.weights, **spec.hands.get(hand or "", {})}
 
 
 def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target: GraspTarget | TargetBatch,

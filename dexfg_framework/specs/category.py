@@ -7,6 +7,7 @@ functional regions. Instance 0 is the template that carries the demonstrations.
 from __future__ import annotations
 
 import math
+import re
 from typing import Any, Literal
 
 from pydantic import Field, field_validator, model_validator
@@ -106,10 +107,13 @@ class MassSpec(StrictModel):
 
 class SynthesisSpec(StrictModel):
     """Loss weights this category's grasps are optimised with by default, over the paper's (a
-    category whose demonstration needs something the paper's weights lose, e.g. a tripod gesture);
-    ``dexfg synth --weight`` overrides them and ``--paper-weights`` leaves them out."""
+    category whose demonstration needs something the paper's weights lose, e.g. a tripod gesture),
+    and per hand over those (a hand whose kinematics needs what another hand's loses); ``dexfg synth
+    --weight`` overrides them and ``--paper-weights`` leaves them out."""
 
-    weights: dict[str, float] = Field(min_length=1, description="loss weight name -> value (LossWeights' names)")
+    weights: dict[str, float] = Field({}, description="loss weight name -> value (LossWeights' names), every hand")
+    hands: dict[str, dict[str, float]] = Field(
+        {}, description="hand name -> {loss weight name -> value}, over `weights` for that hand only")
     why: str = Field(min_length=1, description="what they fix and how they were chosen (the measurement)")
 
     @field_validator("weights")
@@ -119,6 +123,23 @@ class SynthesisSpec(StrictModel):
         if bad:
             raise ValueError(f"weights {bad}: give finite numbers >= 0")
         return weights
+
+    @field_validator("hands")
+    @classmethod
+    def _hands_finite(cls, hands: dict[str, dict[str, float]]) -> dict[str, dict[str, float]]:
+        for hand, weights in hands.items():
+            if not re.fullmatch(NAME_PATTERN, hand):
+                raise ValueError(f"hand name {hand!r} does not match {NAME_PATTERN}")
+            bad = {k: v for k, v in weights.items() if not (math.isfinite(v) and v >= 0)}
+            if bad or not weights:
+                raise ValueError(f"{hand}: weights {bad or weights}: give finite numbers >= 0, at least one")
+        return hands
+
+    @model_validator(mode="after")
+    def _some(self) -> "SynthesisSpec":
+        if not self.weights and not self.hands:
+            raise ValueError("give `weights`, `hands` or both")
+        return self
 
 
 class CategorySpec(StrictModel):

@@ -351,7 +351,7 @@ def synthesize(hand: str, category: str, out: str | Path, instances: list | None
     given) and ``meshes`` (objects from files, :func:`~dexfg_framework.objects.mesh.mesh_instance`:
     each copied into the dataset's ``objects/``) into the dataset ``out``. ``config`` is used as
     given: a category's own loss weights come in through ``config_with(category_weights=
-    optim.losses.category_weights(cat))``, as ``dexfg synth`` makes it.
+    optim.losses.category_weights(cat, "dexfg", hand))``, as ``dexfg synth`` makes it.
 
     ``out`` is checked and its writer lock taken before any setup work (a second writer, a file, an
     uncreatable path or another run's dataset is refused at once; ``lock``: a

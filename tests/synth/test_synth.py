@@ -364,6 +364,34 @@ def test_a_category_weight_that_is_not_a_loss_weight_names_its_file_and_field(tm
         CategorySpec.model_validate(raw)
 
 
+def test_a_hands_own_category_weights_go_over_the_categorys_for_that_hand_only(tmp_path):
+    from types import SimpleNamespace
+
+    from pydantic import ValidationError
+
+    from dexfg_framework.errors import DexfgError
+    from dexfg_framework.optim.losses import category_weights
+    from dexfg_framework.specs.category import SynthesisSpec
+
+    spec = SynthesisSpec(weights={"lambda3": 20}, hands={"schunk_svh": {"anchor": 5, "lambda3": 10}}, why="t")
+    cat = SimpleNamespace(spec=SimpleNamespace(synthesis=spec), folder=tmp_path)
+    assert category_weights(cat, "dexfg", "schunk_svh") == {"lambda3": 10, "anchor": 5}
+    assert category_weights(cat, "dexfg", "allegro") == {"lambda3": 20}
+    assert category_weights(cat, "dexpilot", "schunk_svh") == {}
+    only_hands = SynthesisSpec(hands={"schunk_svh": {"anchor": 5}}, why="t")
+    assert category_weights(SimpleNamespace(spec=SimpleNamespace(synthesis=only_hands), folder=tmp_path),
+                            "dexfg", "allegro") == {}
+    # a bad name under any hand is refused whichever hand is asked for
+    bad = SynthesisSpec(hands={"schunk_svh": {"ancor": 5}}, why="t")
+    with pytest.raises(DexfgError, match=r"synthesis.hands.schunk_svh: ancor is not a loss weight"):
+        category_weights(SimpleNamespace(spec=SimpleNamespace(synthesis=bad), folder=tmp_path), "dexfg", "allegro")
+    for kwargs, message in (({"hands": {"svh": {"anchor": -1}}}, "give finite numbers >= 0"),
+                            ({"hands": {"svh": {}}}, "at least one"), ({"hands": {"Bad-Name": {"anchor": 5}}},
+                                                                      "does not match"), ({}, "give `weights`")):
+        with pytest.raises(ValidationError, match=message):
+            SynthesisSpec(why="t", **kwargs)
+
+
 def test_dexfg_synth_uses_the_categorys_weights_unless_told_the_papers(tmp_path):
     base = ["synth", "--hand", "parallel_gripper", "--category", "pen", "--instances", "0", "--steps", "1",
             "--seeds", "1", "--no-refine", "--threads", "1"]
@@ -376,6 +404,19 @@ def test_dexfg_synth_uses_the_categorys_weights_unless_told_the_papers(tmp_path)
     # a dataset made with the category's weights does not resume under the paper's
     r = run_dexfg([*base, "--paper-weights", "--out", str(tmp_path / "ds0")])
     assert r.returncode == 2 and "config_hash" in r.stderr
+
+
+def test_dexfg_synth_takes_a_hands_own_category_weights_for_that_hand_only(tmp_path):
+    import yaml
+
+    raw = yaml.safe_load((ROOT / "object_categories" / "camera" / "category.yaml").read_text())
+    assert raw["synthesis"]["hands"] == {"schunk_svh": {"anchor": 5}}  # docs/evaluation/failures.md
+    for hand, anchor in (("schunk_svh", 5.0), ("parallel_gripper", LossWeights().anchor)):
+        out = tmp_path / hand
+        r = run_dexfg(["synth", "--hand", hand, "--category", "camera", "--instances", "0", "--steps", "1",
+                       "--seeds", "1", "--no-refine", "--threads", "1", "--out", str(out)])
+        assert r.returncode == 0, r.stderr
+        assert json.loads((out / "manifest.json").read_text())["config"]["optim"]["weights"]["anchor"] == anchor
 
 
 def test_a_baseline_planner_does_not_take_the_categorys_weights(tmp_path):
