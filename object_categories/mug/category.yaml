@@ -16,3 +16,13 @@ keypoints: [base_center, rim_front, rim_back, rim_left, rim_right, handle_outer,
 regions: [handle, body, rim]
 demos: [demos/use.demo.yaml]
 weights: {shape_model: weights/shape_model.safetensors}
+synthesis:   # over the paper's loss weights; `dexfg synth --paper-weights` leaves them out
+  hands: {schunk_svh: {coverage: 30}}
+  why: >-
+    The Schunk SVH only: its index and middle fingers go through a handle opening of 12-26 mm with
+    16-18 mm links, and with the paper's contact terms the refinement pushes the lost grasps
+    further into the cup wall. The coverage term (each segment's mean distance to its whole
+    demonstrated region) lifts it; how was not taken apart. On all 36 training instances (180 grasps, SR) the SVH
+    goes 0.511 -> 0.639 (recall 0.44 -> 0.52, precision 0.43 both); on instances 0-5 (30 grasps)
+    0.37 -> 0.80, where Allegro stays at 0.70, so Allegro keeps the paper's
+    (docs/evaluation/failures.md).
