@@ -21,6 +21,9 @@ synthesis:   # over the paper's loss weights; `dexfg synth --paper-weights` leav
   why: >-
     The anchor alignment (L_A, the demonstration's side contacts) weighed 5 instead of the paper's 1.
     Why it lifts the scissors was not taken apart; measured on training instances 0-5 (30 grasps a
-    hand, SR): Schunk SVH 0.37 -> 0.67, Allegro 1.00 -> 1.00; on all 36 training instances the SVH 0.37 -> 0.71
-    (docs/evaluation/failures.md).
+    hand, SR): Schunk SVH 0.37 -> 0.67, Allegro 1.00 -> 1.00; on all 36 training instances the SVH 0.37 -> 0.71.
+    The Schunk SVH also gets the coverage term (each segment's mean distance to its whole
+    demonstrated region) at 30: on all 36 training instances (180 grasps) 0.711 -> 1.000, precision
+    0.42 -> 0.75, recall 0.24 -> 0.57 (docs/evaluation/failures.md).
+  hands: {schunk_svh: {coverage: 30}}
 shape_training: {warp_prior: registration, w_warp: 20}   # chosen by a settings sweep: docs/correspondence/README.md
