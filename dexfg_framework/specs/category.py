@@ -116,11 +116,14 @@ class SynthesisSpec(StrictModel):
         {}, description="hand name -> {loss weight name -> value}, over `weights` for that hand only")
     why: str = Field(min_length=1, description="what they fix and how they were chosen (the measurement)")
 
+    @staticmethod
+    def _not_finite(weights: dict[str, float]) -> dict[str, float]:
+        return {k: v for k, v in weights.items() if not (math.isfinite(v) and v >= 0)}
+
     @field_validator("weights")
     @classmethod
     def _finite(cls, weights: dict[str, float]) -> dict[str, float]:
-        bad = {k: v for k, v in weights.items() if not (math.isfinite(v) and v >= 0)}
-        if bad:
+        if bad := cls._not_finite(weights):
             raise ValueError(f"weights {bad}: give finite numbers >= 0")
         return weights
 
@@ -130,7 +133,7 @@ class SynthesisSpec(StrictModel):
         for hand, weights in hands.items():
             if not re.fullmatch(NAME_PATTERN, hand):
                 raise ValueError(f"hand name {hand!r} does not match {NAME_PATTERN}")
-            bad = {k: v for k, v in weights.items() if not (math.isfinite(v) and v >= 0)}
+            bad = cls._not_finite(weights)
             if bad or not weights:
                 raise ValueError(f"{hand}: weights {bad or weights}: give finite numbers >= 0, at least one")
         return hands
