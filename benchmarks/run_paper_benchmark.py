@@ -11,7 +11,12 @@ SVH for DexFG's own row. Every dataset and every evaluation is resumable: run it
 interruption and it goes on. ``--instances`` / ``--rows`` run a smaller version (said in the report);
 ``--quick`` is the five comparison rows on one test instance per category. The ``*_paper_mapping``
 rows are DexFG with the paper's mapping (``--free-finger-weight 1``: every finger alike) beside the
-default, which weighs the fingers that do not touch the object in the demonstration less.
+default, which weighs the fingers that do not touch the object in the demonstration less; the
+``init_*`` rows are DexFG Allegro started from the mean pose, direct joint mapping and fingertip-only
+retargeting instead of the mapping (the paper's Fig. 9 compares SR and OD of these inits; their
+convergence steps are ``scripts/render_synthesis_docs.py --ablation``). The report puts ours beside
+the paper's numbers in every cell the paper has, lists the cells where ours is worse, and gives the
+object masses used.
 """
 from __future__ import annotations
 
@@ -40,7 +45,13 @@ ROWS: dict[str, tuple] = {
     # the paper's mapping (every finger's task vectors and joint goals alike), beside the default
     "dexfg_allegro_paper_mapping": ("dexfg", "allegro", (), True, {"free_finger_weight": 1.0}),
     "dexfg_svh_paper_mapping": ("dexfg", "schunk_svh", (), True, {"free_finger_weight": 1.0}),
+    # the init ablation's success and displacement (the paper's Fig. 9 reports SR, OD and CS per init)
+    "init_mean_allegro": ("dexfg", "allegro", (), True, {"init": "mean"}),
+    "init_direct_allegro": ("dexfg", "allegro", (), True, {"init": "direct"}),
+    "init_fingertip_allegro": ("dexfg", "allegro", (), True, {"init": "fingertip"}),
 }
+#: rows that --quick leaves out unless --rows names them
+EXTRA_ROW_PREFIXES = ("ablation_", "init_")
 CATEGORIES = ["spray_bottle", "mug", "knife", "pen", "key", "camera", "phone", "flashlight", "hammer", "scissors"]
 
 PAPER = """Paper (Allegro unless said; SR Table V, others Table VI):
@@ -57,6 +68,100 @@ Paper's loss ablation (variational sampler, no refinement): precision / recall /
 none 0.65 / 0.78 / 1.75 / 3.43 / 0.44 / 0.79; -L_C 0.60 / 0.72 / 2.21 / 4.22 / 0.47 / 0.87; -L_A 0.61 / 0.69 / 2.17 / 3.91 / 0.51 / 0.93;
 -L_SP 0.63 / 0.77 / 1.81 / 3.57 / 1.84 / 4.65; -L_IP 0.57 / 0.70 / 3.90 / 14.6 / 0.52 / 1.10.
 """
+
+
+#: the paper's Table V, SR per category in CATEGORIES' order, and its average
+PAPER_SR = {
+    "dexfg_allegro": ([0.80, 0.60, 0.60, 0.65, 0.75, 0.75, 0.80, 0.85, 0.75, 0.55], 0.710),
+    "dexfg_svh": ([0.85, 0.70, 0.60, 0.75, 0.75, 0.70, 0.80, 0.85, 0.75, 0.70], 0.750),
+    "dexpilot_allegro": ([0.75, 0.50, 0.40, 0.25, 0.45, 0.80, 0.85, 0.90, 0.85, 0.30], 0.605),
+    "contactgrasp_allegro": ([0.85, 0.55, 0.70, 0.40, 0.30, 0.65, 0.75, 0.60, 0.65, 0.40], 0.585),
+}
+#: Table VI's columns: (summary key, header, digits, higher is better)
+METRICS = [("eps_graspit_linf", "eps (GraspIt! L-inf)", 2, True), ("hand_rotation_distance", "HRD (rad)", 2, False),
+           ("precision", "precision", 3, True), ("recall", "recall", 3, True),
+           ("penetration_depth_cm", "pen. depth (cm)", 2, False), ("penetration_volume_cm3", "pen. vol. (cm³)", 2, False),
+           ("self_penetration_depth_cm", "self-pen. depth (cm)", 2, False),
+           ("self_penetration_volume_cm3", "self-pen. vol. (cm³)", 2, False)]
+#: the paper's Table VI (Allegro) and its loss ablation, in METRICS' order (None: not given)
+PAPER_VI = {
+    "graspit_allegro": [0.38, 1.43, 0.310, 0.349, 1.92, 1.79, 0.0, 0.0],
+    "contactgrasp_allegro": [0.45, 0.87, 0.532, 0.538, 3.02, 4.36, 0.42, 0.78],
+    "dexpilot_allegro": [0.57, 0.0, 0.574, 0.686, 3.43, 6.14, 0.89, 1.42],
+    "dexfg_allegro": [0.42, 0.40, 0.702, 0.855, 0.94, 1.68, 0.25, 0.43],
+    "ablation_none": [None, None, 0.65, 0.78, 1.75, 3.43, 0.44, 0.79],
+    "ablation_no_LC": [None, None, 0.60, 0.72, 2.21, 4.22, 0.47, 0.87],
+    "ablation_no_LA": [None, None, 0.61, 0.69, 2.17, 3.91, 0.51, 0.93],
+    "ablation_no_LSP": [None, None, 0.63, 0.77, 1.81, 3.57, 1.84, 4.65],
+    "ablation_no_LIP": [None, None, 0.57, 0.70, 3.90, 14.6, 0.52, 1.10],
+}
+
+
+def _row_labels(out: Path, rows: list[str], summary: dict) -> dict[str, str]:
+    """Row name -> the method label the evaluation gives its datasets (read from a manifest)."""
+    from dexfg_framework.evaluate.report import method_label
+
+    labels = {}
+    for row in rows:
+        for manifest in sorted((out / row).glob("*/manifest.json")):
+            label = method_label(json.loads(manifest.read_text()))
+            if label in summary["methods"]:
+                labels[row] = label
+            break
+    return labels
+
+
+def _cell(ours, paper, digits: int) -> str:
+    o = "-" if ours is None else f"{ours:.{digits}f}"
+    return o if paper is None else f"{o} / {paper:g}"
+
+
+def paper_side_by_side(summary: dict, labels: dict[str, str]) -> tuple[str, list[str]]:
+    """Markdown tables of ours / the paper's for every row the paper has, per category SR and every
+    Table VI metric, and the list of cells where ours is worse than the paper's."""
+    cats = [c for c in CATEGORIES if c in summary["categories"]]
+    worse: list[str] = []
+    sr = ["| row (ours / paper) | " + " | ".join(cats) + " | average |", "|---|" + "---|" * (len(cats) + 1)]
+    for row, (per_cat, avg) in PAPER_SR.items():
+        if row not in labels:
+            continue
+        e = summary["methods"][labels[row]]
+        cells = []
+        for c in cats:
+            ours, paper = e["categories"].get(c, {}).get("success_rate"), per_cat[CATEGORIES.index(c)]
+            cells.append(_cell(ours, paper, 2))
+            if ours is not None and ours < paper:
+                worse.append(f"{row} SR {c}: {ours:.2f} < {paper:g}")
+        sr.append(f"| {row} | " + " | ".join(cells) + f" | **{_cell(e['success_rate'], avg, 3)}** |")
+        if e["success_rate"] is not None and e["success_rate"] < avg:
+            worse.append(f"{row} SR average: {e['success_rate']:.3f} < {avg:g}")
+    vi = ["| row (ours / paper) | " + " | ".join(h for _, h, _, _ in METRICS) + " |", "|---|" + "---|" * len(METRICS)]
+    for row, paper in PAPER_VI.items():
+        if row not in labels:
+            continue
+        e = summary["methods"][labels[row]]
+        vi.append(f"| {row} | " + " | ".join(_cell(e.get(k), p, d) for (k, _, d, _), p in zip(METRICS, paper)) + " |")
+        for (k, h, d, up), p in zip(METRICS, paper):
+            ours = e.get(k)
+            if p is not None and ours is not None and (ours < p if up else ours > p):
+                worse.append(f"{row} {h}: {ours:.{d}f} {'<' if up else '>'} {p:g}")
+    text = ("### Beside the paper\n\nOurs / the paper's, for each row the paper has (Table V's success per "
+            "category, Table VI's metrics and its loss ablation; the paper's DexFG row in Table VI is its DexFG-Net "
+            "and its ablation uses the variational sampler, ours the optimisation without refinement).\n\n"
+            + "\n".join(sr) + "\n\n" + "\n".join(vi) + "\n")
+    return text, worse
+
+
+def masses_table(categories: list[str]) -> str:
+    """The object mass each category's SR and OD protocols use, with its source."""
+    from dexfg_framework.registry import get_registry
+
+    reg = get_registry()
+    lines = ["| category | mass (kg) | source |", "|---|---|---|"]
+    for c in categories:
+        m = reg.category(c).spec.mass
+        lines.append(f"| {c} | {m.kg:g} | {m.source} |" if m else f"| {c} | solid, 1000 kg/m³ | - |")
+    return "\n".join(lines)
 
 
 def _setup_job(job):
@@ -121,7 +226,8 @@ def main(argv=None) -> int:
                + (f" --instances {args.instances}" if args.instances != 4 and not args.quick else "")
                + f" --out {args.out} --report {args.report}")
     if args.rows is None:
-        args.rows = [r for r in ROWS if not (args.quick and (r.startswith("ablation_") or r.endswith("_paper_mapping")))]
+        args.rows = [r for r in ROWS if not (args.quick and (r.startswith(EXTRA_ROW_PREFIXES)
+                                                             or r.endswith("_paper_mapping")))]
     out = Path(args.out)
     jobs = [(r, c, str(out / r / c), args.instances, args.grasps) for r in args.rows for c in args.categories]
     t0 = time.perf_counter()
@@ -175,6 +281,10 @@ def main(argv=None) -> int:
                  f"{made}"
                  f"{os.cpu_count()} CPU cores, {(time.perf_counter() - t0) / 60:.1f} min"
                  f"{' (--quick: one test instance per category)' if args.quick else ''}. Object masses: {masses}.\n\n" + "\n".join(lines) + f"\n\n{PAPER}\n")
+        side, worse = paper_side_by_side(summary, _row_labels(out, args.rows, summary))
+        setup += ("\n" + side + "\n**Where ours is worse than the paper** (every cell above, computed from the "
+                  "tables):\n\n" + "\n".join(f"- {w}" for w in worse) + "\n\n### Object masses\n\n"
+                  + masses_table(args.categories) + "\n")
         write_report(summary, results, args.report, cfg, "DexFG paper benchmark (simulation)", setup)
     return 0
 

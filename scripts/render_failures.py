@@ -50,10 +50,12 @@ class StripRecorder:
                 m.geom_rgba[g] = (0.95, 0.55, 0.15, 1.0) if name.startswith("obj_g") else (0.6, 0.62, 0.68, 1.0)
             self.renderer = mujoco.Renderer(m, SIZE, SIZE)
             self.body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "object")
-            size = max(float(m.geom_rbound[g]) for g in range(m.ngeom) if m.geom_bodyid[g] == self.body)
-            self.distance = float(np.clip(6.0 * size, 0.35, 0.7))  # small objects closer
+            # the whole object's radius about its centre of mass (its convex pieces' bounds)
+            size = max(float(np.linalg.norm(d.geom_xpos[g] - d.xipos[self.body]) + m.geom_rbound[g])
+                       for g in range(m.ngeom) if m.geom_bodyid[g] == self.body)
+            self.distance = float(np.clip(3.5 * size, 0.25, 0.9))  # small objects closer
         cam = mujoco.MjvCamera()
-        cam.lookat[:] = d.xpos[self.body]  # following the object: the table's edge shows how far it rose
+        cam.lookat[:] = d.xipos[self.body]  # following the object: the table's edge shows how far it rose
         cam.distance, cam.azimuth, cam.elevation = self.distance, 135.0, -25.0
         self.renderer.update_scene(d, camera=cam)
         self.frames.append((moment, self.renderer.render().copy()))

@@ -7,9 +7,10 @@ instance (diffused contact, 5 seeds x 200 steps, MuJoCo-refined), two views each
 --against-demo CATEGORY: the demonstration beside Shadow's, Schunk SVH's and Allegro's refined grasps
 on the demonstrated instance (instance 0), to compare the gestures: docs/synthesis/<category>_vs_demo.png.
 --ablation: convergence steps of the optimisation from the mapping init vs the mean pose, direct
-joint mapping and fingertip-only retargeting (Shadow, all ten categories, --ablation-instances x
---ablation-seeds runs each, in --workers processes; refinement off), written as tables to
-docs/synthesis/README.md and docs/synthesis/ablation.json.
+joint mapping and fingertip-only retargeting (--ablation-hand, default Shadow, all ten categories,
+--ablation-instances x --ablation-seeds runs each, the extra seeds' jitter scaled by --ablation-jitter,
+in --workers processes; refinement off), kept per hand and jitter in docs/synthesis/ablation.json and
+written as tables to docs/synthesis/README.md.
 """
 from __future__ import annotations
 
@@ -118,10 +119,21 @@ def _convergence_steps(curves: dict[str, list[float]]) -> tuple[dict[str, int], 
     return shared, own
 
 
-def _ablation_job(job: tuple[str, str, int, list[int], str]) -> list[tuple[str, str, int, int, list[float]]]:
-    category, init, seed, instances, hand = job
+def _ablation_job(job: tuple[str, str, int, list[int], str, float]) -> list[tuple[str, str, int, int, list[float]]]:
+    category, init, seed, instances, hand, jitter = job
+    from dataclasses import replace
+
+    from dexfg_framework.optim.losses import category_weights
+    from dexfg_framework.registry import get_registry
+
     torch.set_num_threads(1)
-    syn = Synthesizer(hand, category, config_with(SynthConfig(), init=init, refine=False, seed=seed))
+    # as `dexfg synth`: the category's own loss weights (for this hand), no refinement
+    cfg = config_with(SynthConfig(), init=init, refine=False, seed=seed,
+                      category_weights=category_weights(get_registry().category(category), "dexfg", hand))
+    o = cfg.optim
+    cfg = replace(cfg, optim=replace(o, jitter_joints=o.jitter_joints * jitter, jitter_angle=o.jitter_angle * jitter,
+                                     jitter_position=o.jitter_position * jitter))
+    syn = Synthesizer(hand, category, cfg)
     return [(category, init, seed, i, syn.synthesize_one(i)["loss_curve"]) for i in instances]
 
 
@@ -130,17 +142,26 @@ def _mean_sd(values: list[float]) -> str:
     return f"{float(t.mean()):.0f} ± {float(t.std()) if len(values) > 1 else 0.0:.0f}"
 
 
-def ablation(instances: list[int], seeds: list[int], workers: int, hand: str = "shadow") -> None:
-    """Convergence steps of every init on every category, over ``instances`` x ``seeds`` runs."""
-    import multiprocessing as mp
+def _variant_name(hand: str, jitter: float) -> str:
+    return hand if jitter == 1 else f"{hand}, seeds' jitter x{jitter:g}"
 
-    jobs = [(c, init, s, instances, hand) for c in ABLATION_CATEGORIES for init in INITS for s in seeds]
+
+def ablation(instances: list[int], seeds: list[int], workers: int, hand: str = "shadow", jitter: float = 1.0) -> None:
+    """Convergence steps of every init on every category, over ``instances`` x ``seeds`` runs, for
+    ``hand`` with the seeds' jitter scaled by ``jitter``; kept in ablation.json beside the other
+    hands' and jitters' (a run replaces only its own variant)."""
+    import multiprocessing as mp
+    import time
+
+    jobs = [(c, init, s, instances, hand, jitter) for c in ABLATION_CATEGORIES for init in INITS for s in seeds]
     runs: dict[tuple[str, int, int], dict[str, list[float]]] = {}
+    t0 = time.perf_counter()
     with mp.get_context("spawn").Pool(workers) as pool:
         for done in pool.imap_unordered(_ablation_job, jobs):
             for category, init, seed, i, curve in done:
                 runs.setdefault((category, seed, i), {})[init] = curve
-            print(f"{done[0][0]} {done[0][1]} seed {done[0][2]}: done", flush=True)
+            print(f"{hand} x{jitter:g} {done[0][0]} {done[0][1]} seed {done[0][2]}: done "
+                  f"({time.perf_counter() - t0:.0f} s)", flush=True)
     table: dict[str, dict] = {}
     for (category, seed, i), curves in sorted(runs.items()):
         shared, own = _convergence_steps(curves)
@@ -148,46 +169,99 @@ def ablation(instances: list[int], seeds: list[int], workers: int, hand: str = "
         entry["runs"].append({"instance": i, "seed": seed, "shared": shared, "own": own,
                               "start": {k: c[0] for k, c in curves.items()},
                               "final": {k: min(c) for k, c in curves.items()}})
-    (OUT / "ablation.json").write_text(json.dumps(table, indent=1))
-    _ablation_readme(table, hand, instances, seeds)
+    variants = _load_ablation()
+    variants[_variant_name(hand, jitter)] = {
+        "hand": hand, "jitter": jitter, "instances": instances, "seeds": seeds, "table": table,
+        "date": time.strftime("%Y-%m-%d"), "minutes": round((time.perf_counter() - t0) / 60, 1),
+        "settings": "the current defaults with each category's own loss weights for the hand"}
+    (OUT / "ablation.json").write_text(json.dumps({"variants": variants}, indent=1))
+    _ablation_readme(variants)
+
+
+def _load_ablation() -> dict[str, dict]:
+    """ablation.json's variants (a file from before the variants, Shadow only, read as that one)."""
+    path = OUT / "ablation.json"
+    if not path.is_file():
+        return {}
+    data = json.loads(path.read_text())
+    if "variants" in data:
+        return data["variants"]
+    return {"shadow": {"hand": "shadow", "jitter": 1.0, "instances": [1, 2], "seeds": [0, 1], "table": data,
+                       "date": "2026-12-18", "settings": "the paper's loss weights, the mapping of 2026-12-18"}}
+
+
+def _ratios(table: dict, definition: str) -> dict[str, list[float]]:
+    """Per init other than the mapping: each category's mean steps over the mapping's (floor 1 step)."""
+    ratios: dict[str, list[float]] = {k: [] for k in INITS[1:]}
+    for entry in table.values():
+        mean = {k: statistics.fmean(r[definition][k] for r in entry["runs"]) for k in INITS}
+        for k in INITS[1:]:
+            ratios[k].append(mean[k] / max(mean["mapping"], 1.0))
+    return ratios
 
 
 def _ablation_rows(table: dict, definition: str) -> list[str]:
     """Table rows per category, and a last one: the median ratio over the categories."""
-    rows, ratios = [], {k: [] for k in INITS[1:]}
-    for category, entry in table.items():
+    rows = []
+    ratios = _ratios(table, definition)
+    for n, (category, entry) in enumerate(table.items()):
         steps = {k: [r[definition][k] for r in entry["runs"]] for k in INITS}
-        mean = {k: sum(v) / len(v) for k, v in steps.items()}
-        for k in INITS[1:]:
-            ratios[k].append(mean[k] / max(mean["mapping"], 1.0))
         rows.append(f"| {category} | " + " | ".join(_mean_sd(steps[k]) for k in INITS) + " | "
-                    + " | ".join(f"{ratios[k][-1]:.1f}x" for k in INITS[1:]) + " |")
+                    + " | ".join(f"{ratios[k][n]:.1f}x" for k in INITS[1:]) + " |")
     rows.append("| **median over the categories** | | | | | "
                 + " | ".join(f"**{statistics.median(v):.1f}x**" for v in ratios.values()) + " |")
     return rows
 
 
-def _ablation_readme(table: dict, hand: str, instances: list[int], seeds: list[int]) -> None:
-    n = len(instances) * len(seeds)
+def _start_rows(table: dict) -> list[str]:
+    """Per category: each init's starting and final loss, medians over the runs."""
+    rows = []
+    for category, entry in table.items():
+        cells = [f"{statistics.median(r['start'][k] for r in entry['runs']):.1f} -> "
+                 f"{statistics.median(r['final'][k] for r in entry['runs']):.1f}" for k in INITS]
+        rows.append(f"| {category} | " + " | ".join(cells) + " |")
+    return rows
+
+
+def _ablation_readme(variants: dict[str, dict]) -> None:
     head = ["| category | mapping | mean pose | direct joint | fingertip | mean / mapping | direct / mapping | "
             "fingertip / mapping |", "|---|---|---|---|---|---|---|---|"]
+    summary = ["| hand, seeds' jitter | runs per category and init | mean / mapping (shared; own) | "
+               "direct / mapping (shared; own) | fingertip / mapping (shared; own) |", "|---|---|---|---|---|"]
+    sections = []
+    for name, v in variants.items():
+        n = len(v["instances"]) * len(v["seeds"])
+        shared, own = _ratios(v["table"], "shared"), _ratios(v["table"], "own")
+        summary.append(f"| {name} | {n} | " + " | ".join(
+            f"{statistics.median(shared[k]):.1f}x; {statistics.median(own[k]):.1f}x" for k in INITS[1:]) + " |")
+        flag = f" --ablation-hand {v['hand']}" + (f" --ablation-jitter {v['jitter']:g}" if v["jitter"] != 1 else "")
+        sections += [
+            f"### {name}", "",
+            f"{v['hand']} on the ten categories, instances {', '.join(map(str, v['instances']))} x seeds "
+            f"{', '.join(map(str, v['seeds']))} ({n} runs per category and init), 5 seeds x 200 steps each"
+            + (f", the extra seeds' jitter {v['jitter']:g}x the default (0.05 rad joints and angle, 5 mm)"
+               if v["jitter"] != 1 else "") + f", no refinement; {v['settings']} ({v['date']}"
+            + (f", {v['minutes']} min" if "minutes" in v else "") + f"; `scripts/render_synthesis_docs.py --ablation{flag}`).", "",
+            "**Shared level**:", "", *head, *_ablation_rows(v["table"], "shared"), "",
+            "**Own convergence**:", "", *head, *_ablation_rows(v["table"], "own"), "",
+            "Loss at the start -> at the end (medians over the runs):", "",
+            "| category | mapping | mean pose | direct joint | fingertip |", "|---|---|---|---|---|",
+            *_start_rows(v["table"]), ""]
     text = ["# Grasp synthesis", "",
             "Pictures: `<hand>.png`, each hand on instance 1 of mug, spray bottle, knife and pen (contact diffused",
             "from the demonstration on instance 0), 5 seeds x 200 steps, refined in MuJoCo "
             "(`scripts/render_synthesis_docs.py --renders`).", "",
             *[f"![]({h}.png)" for h in HANDS], "",
             "## Ablation: initialisation", "",
-            f"{hand} on the ten categories, instances {', '.join(map(str, instances))} x seeds "
-            f"{', '.join(map(str, seeds))} ({n} runs per category and init), 5 seeds x 200 steps each, no "
-            "refinement (`scripts/render_synthesis_docs.py --ablation`). Steps to convergence, mean ± standard "
-            "deviation over the runs; ratios: the other init's mean steps over the mapping's (at least 1). "
-            "The paper reports 3.3-5.6x for the mean pose and 1.7-3.3x for direct joint mapping.", "",
-            "**Shared level**: the first step at which the best-so-far loss reaches a level every init of the "
-            "run reaches (the worst final loss plus 1 % of the loss range), so a better start counts.", "",
-            *head, *_ablation_rows(table, "shared"), "",
-            "**Own convergence**: the first step within 1 % of the init's own decrease from its own final loss "
-            "(how far along its own curve each init is, whatever level it ends at).", "",
-            *head, *_ablation_rows(table, "own"), ""]
+            "Steps to convergence of the optimisation from the mapping init (the paper's) against the mean "
+            "pose, direct joint mapping and fingertip-only retargeting. Two definitions: **shared level**, "
+            "the first step at which the best-so-far loss reaches a level every init of the run reaches (the "
+            "worst final loss plus 1 % of the loss range), so a better start counts; **own convergence**, the "
+            "first step within 1 % of the init's own decrease from its own final loss (how far along its own "
+            "curve each init is, whatever level it ends at). Tables: mean ± standard deviation over the runs; "
+            "ratios: the other init's mean steps over the mapping's (at least 1 step). The paper reports "
+            "3.3-5.6x for the mean pose and 1.7-3.3x for direct joint mapping (its CS, Fig. 9).", "",
+            "Median ratio over the ten categories:", "", *summary, "", *sections]
     (OUT / "README.md").write_text("\n".join(text) + _against_demo_section())
 
 
@@ -208,12 +282,15 @@ def main() -> None:
     ap.add_argument("--against-demo", metavar="CATEGORY")
     ap.add_argument("--instance", type=int, default=1)
     ap.add_argument("--ablation-instances", type=int, nargs="+", default=[1, 2])
-    ap.add_argument("--ablation-seeds", type=int, nargs="+", default=[0, 1])
+    ap.add_argument("--ablation-seeds", type=int, nargs="+", default=[0, 1, 2])
+    ap.add_argument("--ablation-hand", default="shadow")
+    ap.add_argument("--ablation-jitter", type=float, default=1.0, help="scale of the extra seeds' jitter")
     ap.add_argument("--workers", type=int, default=2)
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     if args.ablation:
-        ablation(args.ablation_instances, args.ablation_seeds, args.workers)
+        ablation(args.ablation_instances, args.ablation_seeds, args.workers, args.ablation_hand,
+                 args.ablation_jitter)
     if args.renders:
         renders(args.instance)
     if args.against_demo:

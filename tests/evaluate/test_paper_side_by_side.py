@@ -1,0 +1,46 @@
+"""The paper benchmark's side-by-side tables: ours / the paper's in every cell, and the list of the
+cells where ours is worse, in each metric's own direction (higher SR, eps, precision, recall are
+better; lower rotation distance and penetration)."""
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def bench():
+    spec = importlib.util.spec_from_file_location("run_paper_benchmark", ROOT / "benchmarks" / "run_paper_benchmark.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _method(sr_by_category: dict, **metrics) -> dict:
+    base = dict.fromkeys(["eps_graspit_linf", "hand_rotation_distance", "precision", "recall", "penetration_depth_cm",
+                          "penetration_volume_cm3", "self_penetration_depth_cm", "self_penetration_volume_cm3"], 0.0)
+    base.update(metrics)
+    sr = list(sr_by_category.values())
+    return {"categories": {c: {"success_rate": v} for c, v in sr_by_category.items()},
+            "success_rate": sum(sr) / len(sr), **base}
+
+
+def test_cells_hold_ours_and_the_papers_and_the_worse_ones_are_listed(bench):
+    summary = {"categories": {"mug": {}, "pen": {}},
+               "methods": {"dexfg/allegro": _method({"mug": 0.9, "pen": 0.5}, precision=0.8, recall=0.4,
+                                                    penetration_depth_cm=1.5, hand_rotation_distance=0.1,
+                                                    eps_graspit_linf=0.6, self_penetration_depth_cm=0.3)}}
+    text, worse = bench.paper_side_by_side(summary, {"dexfg_allegro": "dexfg/allegro"})
+    # the paper's Allegro row: mug 0.60, pen 0.65, average 0.71; Table VI precision 0.702, recall 0.855
+    assert "| dexfg_allegro | 0.90 / 0.6 | 0.50 / 0.65 | **0.700 / 0.71** |" in text
+    assert "0.800 / 0.702" in text and "0.400 / 0.855" in text
+    assert set(worse) == {"dexfg_allegro SR pen: 0.50 < 0.65", "dexfg_allegro SR average: 0.700 < 0.71",
+                          "dexfg_allegro recall: 0.400 < 0.855", "dexfg_allegro pen. depth (cm): 1.50 > 0.94",
+                          "dexfg_allegro self-pen. depth (cm): 0.30 > 0.25"}
+
+
+def test_rows_the_paper_does_not_have_or_the_run_did_not_make_are_left_out(bench):
+    summary = {"categories": {"mug": {}}, "methods": {"dexfg/allegro init=mean": _method({"mug": 0.1})}}
+    text, worse = bench.paper_side_by_side(summary, {"init_mean_allegro": "dexfg/allegro init=mean"})
+    assert "init_mean_allegro" not in text and worse == []
