@@ -152,6 +152,29 @@ def paper_side_by_side(summary: dict, labels: dict[str, str]) -> tuple[str, list
     return text, worse
 
 
+INIT_ROWS = {"dexfg_allegro": "mapping (the paper's)", "init_mean_allegro": "mean pose",
+             "init_direct_allegro": "direct joint mapping", "init_fingertip_allegro": "fingertip retargeting"}
+
+
+def init_table(summary: dict, labels: dict[str, str]) -> str:
+    """SR per category, SR average and median object displacement of DexFG Allegro from each init
+    (the paper's Fig. 9 compares SR, OD and convergence steps of these inits; it gives no numbers)."""
+    rows = [r for r in INIT_ROWS if r in labels]
+    if len(rows) < 2:
+        return ""
+    cats = [c for c in CATEGORIES if c in summary["categories"]]
+    lines = ["### The initialisation, by success (DexFG Allegro, refined)", "",
+             "| init | " + " | ".join(cats) + " | SR average | OD median (cm) | precision | recall |",
+             "|---|" + "---|" * (len(cats) + 4)]
+    for r in rows:
+        e = summary["methods"][labels[r]]
+        lines.append(f"| {INIT_ROWS[r]} | " + " | ".join(_cell(e["categories"].get(c, {}).get("success_rate"), None, 2)
+                                                         for c in cats)
+                     + f" | **{_cell(e['success_rate'], None, 3)}** | {_cell(e['object_displacement_median'], None, 2)} | "
+                       f"{_cell(e['precision'], None, 3)} | {_cell(e['recall'], None, 3)} |")
+    return "\n".join(lines) + "\n"
+
+
 def masses_table(categories: list[str]) -> str:
     """The object mass each category's SR and OD protocols use, with its source."""
     from dexfg_framework.registry import get_registry
@@ -215,6 +238,7 @@ def main(argv=None) -> int:
     ap.add_argument("--grasps", type=int, default=5, help="grasps per instance (paper: 5)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--evaluate-only", action="store_true")
+    ap.add_argument("--intro", default="", help="a paragraph for the top of the report (how its data was made)")
     ap.add_argument("--quick", action="store_true",
                     help="one test instance per category and the five comparison rows (Tables V and VI; "
                          "the loss ablation only when --rows names it)")
@@ -281,10 +305,13 @@ def main(argv=None) -> int:
                  f"{made}"
                  f"{os.cpu_count()} CPU cores, {(time.perf_counter() - t0) / 60:.1f} min"
                  f"{' (--quick: one test instance per category)' if args.quick else ''}. Object masses: {masses}.\n\n" + "\n".join(lines) + f"\n\n{PAPER}\n")
-        side, worse = paper_side_by_side(summary, _row_labels(out, args.rows, summary))
+        labels = _row_labels(out, args.rows, summary)
+        side, worse = paper_side_by_side(summary, labels)
         setup += ("\n" + side + "\n**Where ours is worse than the paper** (every cell above, computed from the "
                   "tables):\n\n" + "\n".join(f"- {w}" for w in worse) + "\n\n### Object masses\n\n"
-                  + masses_table(args.categories) + "\n")
+                  + masses_table(args.categories) + "\n\n" + init_table(summary, labels))
+        if args.intro:
+            setup = args.intro + "\n\n" + setup
         write_report(summary, results, args.report, cfg, "DexFG paper benchmark (simulation)", setup)
     return 0
 

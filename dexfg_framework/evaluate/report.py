@@ -264,11 +264,13 @@ def plots(summary: dict, results: list[dict], out_dir: Path) -> list[Path]:
     methods = list(summary["methods"])
     cats = sorted(summary["categories"])
     files = []
+    # one colour per method (matplotlib's default cycle repeats after ten)
+    colours = plt.get_cmap("tab10" if len(methods) <= 10 else "tab20")
     fig, ax = plt.subplots(figsize=(12, 3.8), dpi=80)
     width = 0.8 / max(len(methods), 1)
     for k, m in enumerate(methods):
         sr = [summary["methods"][m]["categories"].get(c, {}).get("success_rate") or 0.0 for c in cats]
-        ax.bar(np.arange(len(cats)) + k * width - 0.4 + width / 2, sr, width, label=m)
+        ax.bar(np.arange(len(cats)) + k * width - 0.4 + width / 2, sr, width, label=m, color=colours(k % 20))
     ax.set_xticks(np.arange(len(cats)), cats, rotation=30, ha="right", fontsize=8)
     ax.set_ylabel("success rate")
     ax.set_ylim(0, 1.02)
@@ -284,7 +286,7 @@ def plots(summary: dict, results: list[dict], out_dir: Path) -> list[Path]:
         for ax, field, name in ((axes[0], "penetration_depth_cm", "hand-object penetration depth (cm)"),
                                 (axes[1], "self_penetration_depth_cm", "self-penetration depth (cm)")):
             v = [r[field] for r in rm if r.get(field) is not None]
-            ax.hist(v, bins=np.linspace(0, 3, 31), histtype="step", label=m)
+            ax.hist(v, bins=np.linspace(0, 3, 31), histtype="step", label=m, color=colours(methods.index(m) % 20))
             ax.set_xlabel(name)
     axes[0].set_ylabel("grasps")
     axes[1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))

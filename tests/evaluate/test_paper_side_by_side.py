@@ -44,3 +44,14 @@ def test_rows_the_paper_does_not_have_or_the_run_did_not_make_are_left_out(bench
     summary = {"categories": {"mug": {}}, "methods": {"dexfg/allegro init=mean": _method({"mug": 0.1})}}
     text, worse = bench.paper_side_by_side(summary, {"init_mean_allegro": "dexfg/allegro init=mean"})
     assert "init_mean_allegro" not in text and worse == []
+
+
+def test_the_init_table_has_a_row_per_init_the_run_made(bench):
+    summary = {"categories": {"mug": {}, "pen": {}},
+               "methods": {"dexfg/allegro": dict(_method({"mug": 0.7, "pen": 0.9}), object_displacement_median=0.5),
+                           "dexfg/allegro init=direct": dict(_method({"mug": 0.8, "pen": 0.3}),
+                                                             object_displacement_median=None)}}
+    text = bench.init_table(summary, {"dexfg_allegro": "dexfg/allegro", "init_direct_allegro": "dexfg/allegro init=direct"})
+    assert "| mapping (the paper's) | 0.70 | 0.90 | **0.800** | 0.50 |" in text
+    assert "| direct joint mapping | 0.80 | 0.30 | **0.550** | - |" in text
+    assert bench.init_table(summary, {"dexfg_allegro": "dexfg/allegro"}) == ""
