@@ -22,6 +22,7 @@ from pathlib import Path
 import dexfg_framework  # noqa: F401  (first: it sets OMP_WAIT_POLICY before torch loads OpenMP)
 import torch
 
+from dexfg_framework.atomic import atomic_write
 from dexfg_framework.contact.author import pose_to_wrist
 from dexfg_framework.contact.posed_hand import PosedHand
 from dexfg_framework.contact.render import render_grasp_grid
@@ -48,7 +49,7 @@ def renders(instance: int) -> None:
             done[key] = {"instance": rec["instance"], "scale": rec["scale"], "refined": rec["refined"],
                          "losses": rec["losses"], "timing": rec["timing"], "loss_start": rec["loss_start"],
                          "convergence_step": rec["convergence_step"]}
-            path.write_text(json.dumps(done, indent=1))
+            atomic_write(path, json.dumps(done, indent=1))
             print(f"{hand} {cat}: loss {rec['loss_start']:.1f} -> {rec['losses']['total']:.1f}, penetration "
                   f"{rec['refined']['penetration_before_mm']:.1f} -> {rec['refined']['penetration_after_mm']:.1f} mm, "
                   f"{rec['refined']['contacts']} contacts, {rec['timing']['total']:.1f} s", flush=True)
@@ -174,7 +175,7 @@ def ablation(instances: list[int], seeds: list[int], workers: int, hand: str = "
         "hand": hand, "jitter": jitter, "instances": instances, "seeds": seeds, "table": table,
         "date": time.strftime("%Y-%m-%d"), "minutes": round((time.perf_counter() - t0) / 60, 1),
         "settings": "the current defaults with each category's own loss weights for the hand"}
-    (OUT / "ablation.json").write_text(json.dumps({"variants": variants}, indent=1))
+    atomic_write(OUT / "ablation.json", json.dumps({"variants": variants}, indent=1))
     _ablation_readme(variants)
 
 
@@ -262,7 +263,7 @@ def _ablation_readme(variants: dict[str, dict]) -> None:
             "ratios: the other init's mean steps over the mapping's (at least 1 step). The paper reports "
             "3.3-5.6x for the mean pose and 1.7-3.3x for direct joint mapping (its CS, Fig. 9).", "",
             "Median ratio over the ten categories:", "", *summary, "", *sections]
-    (OUT / "README.md").write_text("\n".join(text) + _against_demo_section())
+    atomic_write(OUT / "README.md", "\n".join(text) + _against_demo_section())
 
 
 def _against_demo_section() -> str:
@@ -298,7 +299,7 @@ def main() -> None:
         readme = OUT / "README.md"
         text = readme.read_text()
         text = text[:text.index("\n## Against the demonstration")] if "## Against the demonstration" in text else text
-        readme.write_text(text.rstrip("\n") + "\n" + _against_demo_section())
+        atomic_write(readme, text.rstrip("\n") + "\n" + _against_demo_section())
 
 
 if __name__ == "__main__":
