@@ -31,7 +31,10 @@ ap.add_argument("--steps", type=int, default=40)
 args = ap.parse_args()
 torch.set_num_threads(1)
 folder, n, pen_x, steps = args.dataset, args.grasps, args.penetration_x, args.steps
-print(f"torch {torch.__version__}, numpy {np.__version__}, threads {torch.get_num_threads()}")
+import importlib.metadata as _md  # noqa: E402
+
+print(f"torch {torch.__version__}, pytorch_kinematics {_md.version('pytorch_kinematics')}, mujoco "
+      f"{_md.version('mujoco')}, numpy {np.__version__}, threads {torch.get_num_threads()}")
 recs = list(GraspDataset.open(folder).records())[:n]
 ev = GraspEvaluator(recs[0]["hand"], recs[0]["category"], EvalConfig())
 syn = Synthesizer(recs[0]["hand"], recs[0]["category"], SynthConfig())
