@@ -16,8 +16,7 @@ import numpy as np
 import torch
 
 import dexfg_framework.sim.refine as R
-from dexfg_framework.contact.author import pose_to_wrist
-from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator
+from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, recorded_grasp
 from dexfg_framework.evaluate.protocol import simulate_success
 from dexfg_framework.optim.losses import LossWeights, category_weights, grasp_losses
 from dexfg_framework.synth.dataset import GraspDataset
@@ -41,33 +40,45 @@ syn = Synthesizer(recs[0]["hand"], recs[0]["category"], SynthConfig())
 m = ev.model
 w = replace(LossWeights(), **category_weights(syn.category, "dexfg", recs[0]["hand"]))
 w = replace(w, lambda6=w.lambda6 * pen_x, hand_in_object=w.hand_in_object * pen_x)
-targets = {}
-res = {"made": [], "polished": []}
+
+
+def polish(rr: R.RefineResult, target) -> tuple[torch.Tensor, torch.Tensor]:
+    """``steps`` Adam steps from the refined grasp on the losses ``w``: joints and palm position."""
+    q0, W0 = rr.q.clone(), rr.wrist.clone()
+    qv = q0.clone().requires_grad_(True)
+    tv = W0[:, :3, 3].clone().requires_grad_(True)
+    opt = torch.optim.Adam([{"params": [qv], "lr": 0.01}, {"params": [tv], "lr": 0.0005}])
+
+    def palm(t: torch.Tensor) -> torch.Tensor:
+        W = W0.clone()
+        W[:, :3, 3] = t
+        return W
+
+    for _ in range(steps):
+        loss = grasp_losses(m, m.clamp(qv), palm(tv), target, q0, W0, w)["total"].sum()
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    return m.clamp(qv.detach()), palm(tv.detach())
+
+
+def score(rr: R.RefineResult, eval_target) -> tuple[bool, float, float, float]:
+    """SR, precision, recall and MuJoCo's deepest penetration (mm) of a refined grasp."""
+    sr = simulate_success(m, eval_target.obj, rr.q, rr.wrist, ev.protocol_for(eval_target.obj), rr.command)
+    p, rc = ev.precision_recall(eval_target, rr.q, rr.wrist)
+    return bool(sr["success"]), p, rc, rr.penetration_after * 1000
+
+
+targets: dict = {}
+res: dict[str, list] = {"made": [], "polished": []}
 for rec in recs:
     et = ev.target_of(dict(rec, _folder=folder))
-    inst = rec["instance"]
-    if inst not in targets:
-        targets[inst] = syn.target_for(syn.category.instance(inst))
-    t = targets[inst]
-    r = rec["optimized"]
-    q = torch.tensor([[r["q"][k] for k in m.actuated_joint_names]], dtype=torch.float64)
-    W = pose_to_wrist(r["wrist"]["position"], r["wrist"]["quaternion_wxyz"]).double().reshape(1, 4, 4)
-    rr = R.refine_grasp(m, et.obj, q, W, R.RefineConfig())
-    for tag in ("made", "polished"):
-        if tag == "polished":
-            q0, W0 = rr.q.clone(), rr.wrist.clone()
-            qv = q0.clone().requires_grad_(True)
-            tv = W0[:, :3, 3].clone().requires_grad_(True)
-            opt = torch.optim.Adam([{"params": [qv], "lr": 0.01}, {"params": [tv], "lr": 0.0005}])
-            for _ in range(steps):
-                Wk = W0.clone(); Wk[:, :3, 3] = tv
-                loss = grasp_losses(m, m.clamp(qv), Wk, t, q0, W0, w)["total"].sum()
-                opt.zero_grad(); loss.backward(); opt.step()
-            Wp = W0.clone(); Wp[:, :3, 3] = tv.detach()
-            rr = R.refine_grasp(m, et.obj, m.clamp(qv.detach()), Wp, R.RefineConfig())
-        sr = simulate_success(m, et.obj, rr.q, rr.wrist, ev.protocol_for(et.obj), rr.command)
-        p, rc = ev.precision_recall(et, rr.q, rr.wrist)
-        res[tag].append((bool(sr["success"]), p, rc, rr.penetration_after * 1000))
+    if rec["instance"] not in targets:
+        targets[rec["instance"]] = syn.target_for(syn.category.instance(rec["instance"]))
+    q, W = recorded_grasp(m, rec, "optimized")
+    made = R.refine_grasp(m, et.obj, q, W, R.RefineConfig())
+    res["made"].append(score(made, et))
+    res["polished"].append(score(R.refine_grasp(m, et.obj, *polish(made, targets[rec["instance"]]), R.RefineConfig()), et))
 for tag, v in res.items():
     a = np.array(v, dtype=float)
     print(tag, f"pen x{pen_x:g} steps {steps}", "SR %.3f P %.3f R %.3f pen_after %.2f mm" % tuple(a.mean(0)), len(v), flush=True)

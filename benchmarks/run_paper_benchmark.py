@@ -103,11 +103,10 @@ def _row_labels(out: Path, rows: list[str], summary: dict) -> dict[str, str]:
 
     labels = {}
     for row in rows:
-        for manifest in sorted((out / row).glob("*/manifest.json")):
-            label = method_label(json.loads(manifest.read_text()))
-            if label in summary["methods"]:
-                labels[row] = label
-            break
+        manifest = next(iter(sorted((out / row).glob("*/manifest.json"))), None)
+        label = method_label(json.loads(manifest.read_text())) if manifest else None
+        if label in summary["methods"]:
+            labels[row] = label
     return labels
 
 

@@ -180,15 +180,9 @@ def ablation(instances: list[int], seeds: list[int], workers: int, hand: str = "
 
 
 def _load_ablation() -> dict[str, dict]:
-    """ablation.json's variants (a file from before the variants, Shadow only, read as that one)."""
+    """ablation.json's variants (hand and jitter -> its runs), empty when there is none yet."""
     path = OUT / "ablation.json"
-    if not path.is_file():
-        return {}
-    data = json.loads(path.read_text())
-    if "variants" in data:
-        return data["variants"]
-    return {"shadow": {"hand": "shadow", "jitter": 1.0, "instances": [1, 2], "seeds": [0, 1], "table": data,
-                       "date": "2026-12-18", "settings": "the paper's loss weights, the mapping of 2026-12-18"}}
+    return json.loads(path.read_text())["variants"] if path.is_file() else {}
 
 
 def _ratios(table: dict, definition: str) -> dict[str, list[float]]:

@@ -281,12 +281,12 @@ def plots(summary: dict, results: list[dict], out_dir: Path) -> list[Path]:
     fig.savefig(files[-1])
     plt.close(fig)
     fig, axes = plt.subplots(1, 2, figsize=(12, 3.4), dpi=80)
-    for m in methods:
+    for k, m in enumerate(methods):
         rm = [r for r in results if r.get("method") == m]
         for ax, field, name in ((axes[0], "penetration_depth_cm", "hand-object penetration depth (cm)"),
                                 (axes[1], "self_penetration_depth_cm", "self-penetration depth (cm)")):
             v = [r[field] for r in rm if r.get(field) is not None]
-            ax.hist(v, bins=np.linspace(0, 3, 31), histtype="step", label=m, color=colours(methods.index(m) % 20))
+            ax.hist(v, bins=np.linspace(0, 3, 31), histtype="step", label=m, color=colours(k % 20))
             ax.set_xlabel(name)
     axes[0].set_ylabel("grasps")
     axes[1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
