@@ -35,7 +35,7 @@ import importlib.metadata as _md  # noqa: E402
 print(f"torch {torch.__version__}, pytorch_kinematics {_md.version('pytorch_kinematics')}, mujoco "
       f"{_md.version('mujoco')}, numpy {np.__version__}, threads {torch.get_num_threads()}")
 recs = list(GraspDataset.open(folder).records())[:n]
-ev = GraspEvaluator(recs[0]["hand"], recs[0]["category"], EvalConfig())
+ev = GraspEvaluator(recs[0]["hand"], recs[0]["category"], EvalConfig(), demo=recs[0].get("demo") or None)
 syn = Synthesizer(recs[0]["hand"], recs[0]["category"], SynthConfig())
 m = ev.model
 w = replace(LossWeights(), **category_weights(syn.category, "dexfg", recs[0]["hand"]))

@@ -54,22 +54,6 @@ ROWS: dict[str, tuple] = {
 EXTRA_ROW_PREFIXES = ("ablation_", "init_")
 CATEGORIES = ["spray_bottle", "mug", "knife", "pen", "key", "camera", "phone", "flashlight", "hammer", "scissors"]
 
-PAPER = """Paper (Allegro unless said; SR Table V, others Table VI):
-
-| method | SR average | eps | HRD (rad) | precision | recall | pen. depth (cm) | pen. vol. (cm³) | self-pen. depth (cm) | self-pen. vol. (cm³) |
-|---|---|---|---|---|---|---|---|---|---|
-| GraspIt! | - | 0.38 | 1.43 | 0.310 | 0.349 | 1.92 | 1.79 | 0.0 | 0.0 |
-| ContactGrasp | 0.585 | 0.45 | 0.87 | 0.532 | 0.538 | 3.02 | 4.36 | 0.42 | 0.78 |
-| DexPilot | 0.605 | 0.57 | 0.0 | 0.574 | 0.686 | 3.43 | 6.14 | 0.89 | 1.42 |
-| Ours (DexFG-Net) | 0.710 | 0.42 | 0.40 | 0.702 | 0.855 | 0.94 | 1.68 | 0.25 | 0.43 |
-| Ours (Schunk hand) | 0.750 | | | | | | | | |
-
-Paper's loss ablation (variational sampler, no refinement): precision / recall / pen. depth / pen. vol. / self-pen. depth / self-pen. vol.:
-none 0.65 / 0.78 / 1.75 / 3.43 / 0.44 / 0.79; -L_C 0.60 / 0.72 / 2.21 / 4.22 / 0.47 / 0.87; -L_A 0.61 / 0.69 / 2.17 / 3.91 / 0.51 / 0.93;
--L_SP 0.63 / 0.77 / 1.81 / 3.57 / 1.84 / 4.65; -L_IP 0.57 / 0.70 / 3.90 / 14.6 / 0.52 / 1.10.
-"""
-
-
 #: the paper's Table V, SR per category in CATEGORIES' order, and its average
 PAPER_SR = {
     "dexfg_allegro": ([0.80, 0.60, 0.60, 0.65, 0.75, 0.75, 0.80, 0.85, 0.75, 0.55], 0.710),
@@ -216,7 +200,7 @@ def _synth_job(job):
     cat = get_registry().category(category)
     # DexFG's rows with the category's own loss weights, as `dexfg synth` (the baselines get none)
     cfg = config_with(planner=planner, grasps=grasps, refine=refine, off=off,
-                      category_weights=category_weights(cat, planner, hand),
+                      category_weights=category_weights(cat, planner, hand), demo=cat.demo_for(hand),
                       **(overrides[0] if overrides else {}))
     test = list(cat.spec.split.test)[:instances]
     try:
@@ -303,7 +287,7 @@ def main(argv=None) -> int:
                  f"(`--rows`, `--instances`, `--quick` for a smaller run); this run: "
                  f"{made}"
                  f"{os.cpu_count()} CPU cores, {(time.perf_counter() - t0) / 60:.1f} min"
-                 f"{' (--quick: one test instance per category)' if args.quick else ''}. Object masses: {masses}.\n\n" + "\n".join(lines) + f"\n\n{PAPER}\n")
+                 f"{' (--quick: one test instance per category)' if args.quick else ''}. Object masses: {masses}.\n\n" + "\n".join(lines) + "\n")
         labels = _row_labels(out, args.rows, summary)
         side, worse = paper_side_by_side(summary, labels)
         setup += ("\n" + side + "\n**Where ours is worse than the paper** (every cell above, computed from the "

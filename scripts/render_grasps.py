@@ -49,9 +49,10 @@ def main(argv=None) -> int:
         if key not in records:
             ap.error(f"{folder}: no record {key!r}")
         record = records[key]
-        if (record["hand"], record["category"]) not in evaluators:
-            evaluators[record["hand"], record["category"]] = GraspEvaluator(record["hand"], record["category"])
-        ev = evaluators[record["hand"], record["category"]]
+        which_ev = (record["hand"], record["category"], record.get("demo") or None)
+        if which_ev not in evaluators:
+            evaluators[which_ev] = GraspEvaluator(*which_ev[:2], demo=which_ev[2])
+        ev = evaluators[which_ev]
         q, W, _, which = final_grasp(ev.model, record)
         result = results.get(key)
         outcome = "" if result is None else (" held" if result["success"] else f" lost in {result['failed_phase']}")

@@ -128,9 +128,10 @@ def _ablation_job(job: tuple[str, str, int, list[int], str, float]) -> list[tupl
     from dexfg_framework.registry import get_registry
 
     torch.set_num_threads(1)
-    # as `dexfg synth`: the category's own loss weights (for this hand), no refinement
+    # as `dexfg synth`: the category's own loss weights and demonstration (for this hand), no refinement
+    cat = get_registry().category(category)
     cfg = config_with(SynthConfig(), init=init, refine=False, seed=seed,
-                      category_weights=category_weights(get_registry().category(category), "dexfg", hand))
+                      category_weights=category_weights(cat, "dexfg", hand), demo=cat.demo_for(hand))
     o = cfg.optim
     cfg = replace(cfg, optim=replace(o, jitter_joints=o.jitter_joints * jitter, jitter_angle=o.jitter_angle * jitter,
                                      jitter_position=o.jitter_position * jitter))

@@ -32,6 +32,10 @@ def add_parser(sub) -> None:
     s.add_argument("--paper-weights", action="store_true",
                    help="the paper's loss weights, without the category's own (synthesis.weights in its "
                         "category.yaml, e.g. the pen's gesture weight; `dexfg categories show C` lists them)")
+    s.add_argument("--demo", default=None, metavar="NAME",
+                   help="the category's demonstration to make the grasps from, by file name or its first part "
+                        "(e.g. use); default: the one the category names for this hand (synthesis.demos in its "
+                        "category.yaml), else its first")
     s.add_argument("--no-refine", action="store_true", help="skip the MuJoCo refinement")
     s.add_argument("--refine-mode", choices=["reset", "approach"], default=None,
                    help="reset: the grasp placed and resolved by MuJoCo (default); approach: backed off, moved in, closed")
@@ -110,7 +114,8 @@ def cmd_synth(args) -> int:
         cat = reg.category(args.category)
         # the category's own weights under the command line's; the config (and its hash) is then final
         own = None if args.paper_weights else category_weights(cat, args.planner, args.hand)
-        cfg = config_with(category_weights=own, **settings)
+        demo = cat.demo_path(args.demo).name if args.demo else cat.demo_for(args.hand)
+        cfg = config_with(category_weights=own, demo=None if demo == cat.demo_path().name else demo, **settings)
         check_output_folder(args.out, {"category": args.category, "config_hash": cfg.hash()})
         reg.hand(args.hand)  # a clear error for an unknown hand before any work
         if args.planner:

@@ -29,7 +29,7 @@ from dexfg_framework.evaluate.penetration import hand_object_penetration, self_p
 from dexfg_framework.evaluate.protocol import SimProtocol, object_displacement, object_mass, simulate_success
 from dexfg_framework.geometry.transforms import matrix_to_quaternion, quaternion_to_matrix, rotation_angle
 from dexfg_framework.objects.mesh import object_from_file
-from dexfg_framework.synth.pipeline import Synthesizer
+from dexfg_framework.synth.pipeline import SynthConfig, Synthesizer
 
 if TYPE_CHECKING:
     from dexfg_framework.hands.model import HandModel
@@ -122,9 +122,12 @@ def final_grasp(model: HandModel, record: dict) -> tuple[torch.Tensor, torch.Ten
 class GraspEvaluator:
     """Evaluates the records of one (hand, category): loads the hand, the demo and diffusion once."""
 
-    def __init__(self, hand: str, category: str, cfg: EvalConfig = EvalConfig(), registry: Registry | None = None):
+    def __init__(self, hand: str, category: str, cfg: EvalConfig = EvalConfig(), registry: Registry | None = None,
+                 demo: str | None = None):
+        """``demo``: the category's demonstration the records were made from (a record's ``demo``, its
+        file name; None: the first), whose contact functionality is scored against."""
         self.cfg = cfg
-        self.syn = Synthesizer(hand, category, registry=registry)
+        self.syn = Synthesizer(hand, category, SynthConfig(demo=demo), registry=registry)
         self.model = self.syn.model
         self._targets: dict[str, object] = {}
 
@@ -218,11 +221,13 @@ _WORKER: dict = {}
 def _evaluate_in_worker(args):
     hand, category, cfg, record, threads = args
     torch.set_num_threads(threads)
-    key = (hand, category, cfg.hash())  # an evaluator is built for its settings (simulate or not, ...)
+    demo = record.get("demo") or None
+    # an evaluator is built for its settings (simulate or not, ...) and the records' demonstration
+    key = (hand, category, demo, cfg.hash())
     if key not in _WORKER:
         if len(_WORKER) >= 4:  # keep memory bounded; records come sorted by hand and category
             _WORKER.pop(next(iter(_WORKER)))
-        _WORKER[key] = GraspEvaluator(hand, category, cfg)
+        _WORKER[key] = GraspEvaluator(hand, category, cfg, demo=demo)
     tag = {k: v for k, v in record.items() if k.startswith("_")}  # the caller's bookkeeping, passed back
     return {**_WORKER[key].evaluate(record), **tag}
 
@@ -233,7 +238,7 @@ def evaluate_records(records: list[dict], cfg: EvalConfig = EvalConfig(), worker
     torch threads each; yields results in completion order. ``done(result)`` is called for each
     as it arrives."""
     workers = workers or max(1, min(os.cpu_count() or 1, len(records)))
-    jobs = sorted(records, key=lambda r: (r["hand"], r["category"], r["key"]))
+    jobs = sorted(records, key=lambda r: (r["hand"], r["category"], str(r.get("demo")), r["key"]))
     args = [(r["hand"], r["category"], cfg, r, threads) for r in jobs]
     if workers == 1:
         for a in args:

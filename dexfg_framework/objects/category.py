@@ -92,6 +92,29 @@ class Category:
     def demo_paths(self) -> list[Path]:
         return [self.folder / d for d in self.spec.demos] + list(self.added_demos)
 
+    def demo_path(self, name: str | None = None) -> Path:
+        """The demonstration called ``name`` (its file name, e.g. ``wrap.demo.yaml``, or the part before
+        the first dot, ``wrap``); None: the first, the category's own."""
+        paths = self.demo_paths()
+        if not paths:
+            raise SpecError(f"category {self.name!r} has no demonstration (category.yaml demos: [])")
+        if name is None:
+            return paths[0]
+        hits = [p for p in paths if name in (p.name, p.name.split(".")[0])]
+        if len(hits) > 1:
+            raise SpecError(f"category {self.name!r}: demonstration {name!r} is ambiguous: {[str(p) for p in hits]}")
+        if not hits:
+            raise unknown_name(f"demonstration of category {self.name!r}", name, [p.name for p in paths])
+        return hits[0]
+
+    def demo_for(self, hand: str) -> str | None:
+        """The demonstration ``hand``'s grasps are made from by default (category.yaml's
+        ``synthesis.demos``), as a file name; None for the first (the category's own)."""
+        chosen = (self.spec.synthesis.demos if self.spec.synthesis else {}).get(hand)
+        if chosen is None or self.folder / chosen == self.demo_paths()[0]:
+            return None
+        return (self.folder / chosen).name
+
     def weights_path(self, kind: str) -> Path | None:
         rel = self.spec.weights.get(kind)
         return self.folder / rel if rel else None

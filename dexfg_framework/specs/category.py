@@ -109,11 +109,16 @@ class SynthesisSpec(StrictModel):
     """Loss weights this category's grasps are optimised with by default, over the paper's (a
     category whose demonstration needs something the paper's weights lose, e.g. a tripod gesture),
     and per hand over those (a hand whose kinematics needs what another hand's loses); ``dexfg synth
-    --weight`` overrides them and ``--paper-weights`` leaves them out."""
+    --weight`` overrides them and ``--paper-weights`` leaves them out. ``demos``: a hand whose grasps
+    are made from another of the category's demonstrations than the first (``dexfg synth --demo``
+    overrides it)."""
 
     weights: dict[str, float] = Field({}, description="loss weight name -> value (LossWeights' names), every hand")
     hands: dict[str, dict[str, float]] = Field(
         {}, description="hand name -> {loss weight name -> value}, over `weights` for that hand only")
+    demos: dict[str, str] = Field(
+        {}, description="hand name -> the demonstration (one of the category's `demos`) that hand's grasps are "
+                        "made from, instead of the first")
     why: str = Field(min_length=1, description="what they fix and how they were chosen (the measurement)")
 
     @staticmethod
@@ -138,10 +143,18 @@ class SynthesisSpec(StrictModel):
                 raise ValueError(f"{hand}: weights {bad or weights}: give finite numbers >= 0, at least one")
         return hands
 
+    @field_validator("demos")
+    @classmethod
+    def _demo_hands(cls, demos: dict[str, str]) -> dict[str, str]:
+        for hand in demos:
+            if not re.fullmatch(NAME_PATTERN, hand):
+                raise ValueError(f"hand name {hand!r} does not match {NAME_PATTERN}")
+        return demos
+
     @model_validator(mode="after")
     def _some(self) -> "SynthesisSpec":
-        if not self.weights and not self.hands:
-            raise ValueError("give `weights`, `hands` or both")
+        if not self.weights and not self.hands and not self.demos:
+            raise ValueError("give `weights`, `hands`, `demos` or some of them")
         return self
 
 
@@ -179,6 +192,9 @@ class CategorySpec(StrictModel):
             missing = set(self.keypoints) - set(m.keypoints)
             if missing:
                 raise ValueError(f"meshes[{i}] ({m.name}): keypoints {sorted(missing)} are missing")
+        for hand, demo in (self.synthesis.demos if self.synthesis else {}).items():
+            if demo not in self.demos:
+                raise ValueError(f"synthesis.demos.{hand}: {demo!r} is not one of the category's demos {self.demos}")
         return self
 
 

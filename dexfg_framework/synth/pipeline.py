@@ -57,6 +57,8 @@ class SynthConfig:
     optim: OptimConfig = field(default_factory=OptimConfig)
     mapping: MappingConfig = field(default_factory=MappingConfig)
     refinement: RefineConfig = field(default_factory=RefineConfig)
+    #: the category's demonstration the grasps are made from (its file name); None: the first
+    demo: str | None = None
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -80,7 +82,7 @@ class SynthConfig:
 HASH_NEUTRAL: dict[tuple[str, ...], object] = {
     ("optim", "weights", "coverage"): 0.0, ("refinement", "close_deg"): 0.0,
     ("refinement", "close_prismatic"): 0.01, ("refinement", "close_contact_steps"): 300,
-    ("mapping", "free_finger_weight"): 1.0}
+    ("mapping", "free_finger_weight"): 1.0, ("demo",): None}
 
 
 def pose_record(W: torch.Tensor) -> dict:
@@ -122,10 +124,7 @@ class Synthesizer:
         self.cfg = config
         self.model = self.registry.hand_model(hand)
         self.category = self.registry.category(category)
-        paths = self.category.demo_paths()
-        if not paths:
-            raise DexfgError(f"category {category!r} has no demonstration (category.yaml demos: [])")
-        self.demo = load_demo(paths[0], self.registry, category=self.category)
+        self.demo = load_demo(self.category.demo_path(config.demo), self.registry, category=self.category)
         #: the demonstrating HandModel, its (1, Jh) joints and (1, 4, 4) palm pose (object frame)
         self.human, self.demo_q, self.demo_wrist = self.demo.by_hand()
         self.maps = extract_contact(self.demo.object, self.demo.hand)
@@ -454,12 +453,14 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
                 off: tuple[str, ...] = (), planner: str | None = None, grasps: int | None = None,
                 refine_mode: str | None = None, weights: dict[str, float] | None = None,
                 close_deg: float | None = None, free_finger_weight: float | None = None,
-                category_weights: dict[str, float] | None = None) -> SynthConfig:
+                category_weights: dict[str, float] | None = None, demo: str | None = None) -> SynthConfig:
     """A SynthConfig with CLI-style overrides (``category_weights``: a category's own loss weights,
     :func:`~dexfg_framework.optim.losses.category_weights`, applied first; ``off``: loss weights, or the paper's terms L_C, L_A,
     L_G, L_IP, L_SP, set to 0; ``weights``: loss weights by name, e.g. ``{"coverage": 30}``;
     ``close_deg``: the refinement's closing step, degrees, 0 for none; ``free_finger_weight``: the
-    mapping's weight for the fingers that do not touch the object in the demonstration)."""
+    mapping's weight for the fingers that do not touch the object in the demonstration; ``demo``: the
+    category's demonstration to use, by file name, None for the first, e.g. a category's choice for
+    the hand, :meth:`~dexfg_framework.objects.category.Category.demo_for`)."""
     off = tuple(w for name in off for w in LOSS_GROUPS.get(name, (name,)))
     optim = base.optim
     for flag, value, least in (("--steps", steps, 0), ("--seeds", seeds, 1), ("--seed", seed, 0)):
@@ -507,6 +508,10 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
         if not (0 <= free_finger_weight <= 1):
             raise DexfgError(f"--free-finger-weight {free_finger_weight}: give 0 to 1 (1: every finger alike)")
         kw["mapping"] = replace(base.mapping, free_finger_weight=float(free_finger_weight))
+    if demo is not None:
+        if not isinstance(demo, str) or not demo.strip():
+            raise DexfgError(f"--demo {demo!r}: give a demonstration's file name")
+        kw["demo"] = demo
     if grasps is not None:
         if grasps < 1:
             raise DexfgError(f"--grasps {grasps}: give at least 1")

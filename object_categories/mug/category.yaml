@@ -14,15 +14,18 @@ split:
   test: [16, 17, 18, 19]
 keypoints: [base_center, rim_front, rim_back, rim_left, rim_right, handle_outer, handle_upper, handle_lower]
 regions: [handle, body, rim]
-demos: [demos/use.demo.yaml]
+demos: [demos/use.demo.yaml, demos/wrap.demo.yaml]  # the first is the category's own; wrap: see synthesis.demos
 weights: {shape_model: weights/shape_model.safetensors}
 synthesis:   # over the paper's loss weights; `dexfg synth --paper-weights` leaves them out
   hands: {schunk_svh: {coverage: 30}}
+  demos: {schunk_svh: demos/wrap.demo.yaml}   # `dexfg synth --demo use` for the drinking grasp
   why: >-
-    The Schunk SVH only: its index and middle fingers go through a handle opening of 12-26 mm with
-    16-18 mm links, and with the paper's contact terms the refinement pushes the lost grasps
-    further into the cup wall. The coverage term (each segment's mean distance to its whole
-    demonstrated region) lifts it; how was not taken apart. On all 36 training instances (180 grasps, SR) the SVH
-    goes 0.511 -> 0.639 (recall 0.44 -> 0.52, precision 0.43 both); on instances 0-5 (30 grasps)
-    0.37 -> 0.80, where Allegro stays at 0.70, so Allegro keeps the paper's
+    The Schunk SVH grasps the mug's body (demos/wrap.demo.yaml), not through its handle: its index
+    and middle links are 16-18 mm thick, as the demonstrator's, and the handles' openings 12-27 mm
+    (mid-height, narrower above and below), and its thumb cannot press the handle's top as the
+    demonstration's does (its opposition is coupled to the palm's cupping). Through the handle the
+    SVH holds 0.639 of 180 grasps on the 36 training instances (coverage 30, which lifted it from
+    0.511) and 0.50 on the test instances, the outcome flipping per instance with any change of the
+    losses; with the wrap 0.822 on the same training instances (its thumb's tip inside the cup in
+    24 of the 180). Allegro (objects x1.25) and Shadow keep the drinking grasp
     (docs/evaluation/failures.md).

@@ -426,3 +426,62 @@ def test_a_baseline_planner_does_not_take_the_categorys_weights(tmp_path):
     assert r.returncode == 0, r.stderr
     assert json.loads((out / "manifest.json").read_text())["config"]["optim"]["weights"]["lambda3"] == \
         LossWeights().lambda3
+
+
+def test_a_hand_can_take_another_of_the_categorys_demonstrations(tmp_path):
+    import yaml
+    from pydantic import ValidationError
+
+    from dexfg_framework.errors import DexfgError, UnknownNameError
+    from dexfg_framework.registry import get_registry
+    from dexfg_framework.specs.category import CategorySpec
+    from dexfg_framework.synth.pipeline import SynthConfig, config_with
+
+    mug = get_registry(load_entrypoints=False).category("mug")
+    assert mug.demo_path() == mug.folder / "demos" / "use.demo.yaml"  # the first: the category's own
+    assert mug.demo_path("wrap") == mug.demo_path("wrap.demo.yaml") == mug.folder / "demos" / "wrap.demo.yaml"
+    with pytest.raises(UnknownNameError, match=r"no demonstration of category 'mug' 'wrapp'. Installed: use.demo.yaml, wrap.demo.yaml"):
+        mug.demo_path("wrapp")
+    # the SVH's own (docs/evaluation/failures.md); every other hand the first, which the config leaves out
+    assert mug.demo_for("schunk_svh") == "wrap.demo.yaml" and mug.demo_for("allegro") is None
+    # a choice that is not one of the category's demos names the field and the value
+    raw = yaml.safe_load((mug.folder / "category.yaml").read_text())
+    raw["synthesis"]["demos"] = {"schunk_svh": "demos/warp.demo.yaml"}
+    with pytest.raises(ValidationError, match=r"synthesis.demos.schunk_svh: 'demos/warp.demo.yaml' is not one of"):
+        CategorySpec.model_validate(raw)
+    # no demo: the hash of the datasets made before the setting existed; a demo: another dataset
+    assert SynthConfig(demo=None).hash() == SynthConfig().hash() != config_with(demo="wrap.demo.yaml").hash()
+    with pytest.raises(DexfgError, match="give a demonstration's file name"):
+        config_with(demo=" ")
+
+
+def test_dexfg_synth_makes_a_hands_grasps_from_its_demonstration_and_eval_scores_them_against_it(tmp_path):
+    from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, evaluate_records, recorded_grasp
+    from dexfg_framework.synth.dataset import GraspDataset
+
+    base = ["synth", "--category", "mug", "--instances", "0", "--steps", "1", "--seeds", "1", "--no-refine",
+            "--threads", "1"]
+    made = {}
+    for name, flags, demo in (("svh", ["--hand", "schunk_svh"], "wrap.demo.yaml"),
+                              ("svh_use", ["--hand", "schunk_svh", "--demo", "use"], "use.demo.yaml"),
+                              ("gripper", ["--hand", "parallel_gripper"], "use.demo.yaml")):
+        out = tmp_path / name
+        r = run_dexfg([*base, *flags, "--out", str(out)])
+        assert r.returncode == 0, r.stderr
+        manifest = json.loads((out / "manifest.json").read_text())
+        assert manifest["demo"] == demo and manifest["config"]["demo"] == (None if demo == "use.demo.yaml" else demo)
+        made[name] = next(iter(GraspDataset.open(out).records()))
+        assert made[name]["demo"] == demo
+    r = run_dexfg([*base, "--hand", "schunk_svh", "--demo", "nosuch", "--out", str(tmp_path / "bad")])
+    assert r.returncode == 2 and "no demonstration of category 'mug' 'nosuch'" in r.stderr
+    assert "Traceback" not in r.stderr and not (tmp_path / "bad").exists()
+    # the evaluation scores each record against the demonstration it was made from
+    rec = made["svh"]
+    wrap, use = (GraspEvaluator("schunk_svh", "mug", demo=d) for d in ("wrap.demo.yaml", None))
+    assert wrap.syn.demo.path.name == "wrap.demo.yaml" and use.syn.demo.path.name == "use.demo.yaml"
+    q, W = recorded_grasp(wrap.model, rec, "optimized")
+    target_wrap, target_use = wrap.target(rec["instance"]), use.target(rec["instance"])
+    assert not torch.equal(target_wrap.object_contact, target_use.object_contact)
+    [scored] = evaluate_records([rec], EvalConfig(simulate=False), workers=1)
+    assert (scored["precision"], scored["recall"]) == pytest.approx(wrap.precision_recall(target_wrap, q, W))
+    assert (scored["precision"], scored["recall"]) != pytest.approx(use.precision_recall(target_use, q, W))
