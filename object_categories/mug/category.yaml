@@ -27,5 +27,5 @@ synthesis:   # over the paper's loss weights; `dexfg synth --paper-weights` leav
     SVH holds 0.639 of 180 grasps on the 36 training instances (coverage 30, which lifted it from
     0.511) and 0.50 on the test instances, the outcome flipping per instance with any change of the
     losses; with the wrap 0.822 on the same training instances (its thumb's tip inside the cup in
-    24 of the 180). Allegro (objects x1.25) and Shadow keep the drinking grasp
+    28 of the 180). Allegro (objects x1.25) and Shadow keep the drinking grasp
     (docs/evaluation/failures.md).
