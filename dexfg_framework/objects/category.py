@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from dexfg_framework.errors import SpecError, unknown_name
+from dexfg_framework.errors import SpecError, UnknownNameError, unknown_name
 from dexfg_framework.objects.generator import Region, ShapeGenerator, Volume
 from dexfg_framework.objects.mesh import ObjectMesh, load_mesh_file
 from dexfg_framework.specs.category import CategoryExtensionSpec, CategorySpec, MeshInstanceSpec
@@ -104,7 +104,10 @@ class Category:
         if len(hits) > 1:
             raise SpecError(f"category {self.name!r}: demonstration {name!r} is ambiguous: {[str(p) for p in hits]}")
         if not hits:
-            raise unknown_name(f"demonstration of category {self.name!r}", name, [p.name for p in paths])
+            names = [p.name for p in paths]
+            close = difflib.get_close_matches(name, names + [n.split(".")[0] for n in names], n=1, cutoff=0.5)
+            raise UnknownNameError(f"category {self.name!r} has no demonstration {name!r} (its demos: "
+                                   f"{', '.join(names)})" + (f". Did you mean {close[0]!r}?" if close else ""))
         return hits[0]
 
     def demo_for(self, hand: str) -> str | None:

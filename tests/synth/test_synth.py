@@ -440,7 +440,8 @@ def test_a_hand_can_take_another_of_the_categorys_demonstrations(tmp_path):
     mug = get_registry(load_entrypoints=False).category("mug")
     assert mug.demo_path() == mug.folder / "demos" / "use.demo.yaml"  # the first: the category's own
     assert mug.demo_path("wrap") == mug.demo_path("wrap.demo.yaml") == mug.folder / "demos" / "wrap.demo.yaml"
-    with pytest.raises(UnknownNameError, match=r"no demonstration of category 'mug' 'wrapp'. Installed: use.demo.yaml, wrap.demo.yaml"):
+    with pytest.raises(UnknownNameError, match=r"category 'mug' has no demonstration 'wrapp' \(its demos: use.demo.yaml, "
+                                               r"wrap.demo.yaml\). Did you mean 'wrap'\?"):
         mug.demo_path("wrapp")
     # the SVH's own (docs/evaluation/failures.md); every other hand the first, which the config leaves out
     assert mug.demo_for("schunk_svh") == "wrap.demo.yaml" and mug.demo_for("allegro") is None
@@ -473,7 +474,7 @@ def test_dexfg_synth_makes_a_hands_grasps_from_its_demonstration_and_eval_scores
         made[name] = next(iter(GraspDataset.open(out).records()))
         assert made[name]["demo"] == demo
     r = run_dexfg([*base, "--hand", "schunk_svh", "--demo", "nosuch", "--out", str(tmp_path / "bad")])
-    assert r.returncode == 2 and "no demonstration of category 'mug' 'nosuch'" in r.stderr
+    assert r.returncode == 2 and "category 'mug' has no demonstration 'nosuch'" in r.stderr
     assert "Traceback" not in r.stderr and not (tmp_path / "bad").exists()
     # the evaluation scores each record against the demonstration it was made from
     rec = made["svh"]
