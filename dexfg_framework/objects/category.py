@@ -94,15 +94,16 @@ class Category:
 
     def demo_path(self, name: str | None = None) -> Path:
         """The demonstration called ``name`` (its file name, e.g. ``wrap.demo.yaml``, or the part before
-        the first dot, ``wrap``); None: the first, the category's own."""
+        the first dot, ``wrap``); None: the first, the category's own. Where two have the name (a
+        package that extends the category may add its own ``use.demo.yaml``), the first in
+        :meth:`demo_paths` order: the category's own before the added ones, as a record made from
+        the first names it."""
         paths = self.demo_paths()
         if not paths:
             raise SpecError(f"category {self.name!r} has no demonstration (category.yaml demos: [])")
         if name is None:
             return paths[0]
         hits = [p for p in paths if name in (p.name, p.name.split(".")[0])]
-        if len(hits) > 1:
-            raise SpecError(f"category {self.name!r}: demonstration {name!r} is ambiguous: {[str(p) for p in hits]}")
         if not hits:
             names = [p.name for p in paths]
             close = difflib.get_close_matches(name, names + [n.split(".")[0] for n in names], n=1, cutoff=0.5)

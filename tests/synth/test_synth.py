@@ -443,6 +443,11 @@ def test_a_hand_can_take_another_of_the_categorys_demonstrations(tmp_path):
     with pytest.raises(UnknownNameError, match=r"category 'mug' has no demonstration 'wrapp' \(its demos: use.demo.yaml, "
                                                r"wrap.demo.yaml\). Did you mean 'wrap'\?"):
         mug.demo_path("wrapp")
+    # a package that extends the category with its own use.demo.yaml: the name finds the category's own first
+    from dataclasses import replace as replace_fields
+
+    extended = replace_fields(mug, added_demos=[tmp_path / "use.demo.yaml"])
+    assert extended.demo_path("use") == extended.demo_path() == mug.folder / "demos" / "use.demo.yaml"
     # the SVH's own (docs/evaluation/failures.md); every other hand the first, which the config leaves out
     assert mug.demo_for("schunk_svh") == "wrap.demo.yaml" and mug.demo_for("allegro") is None
     # a choice that is not one of the category's demos names the field and the value
