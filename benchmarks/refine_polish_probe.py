@@ -20,7 +20,6 @@ from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, recorde
 from dexfg_framework.evaluate.protocol import simulate_success
 from dexfg_framework.optim.losses import LossWeights, category_weights, grasp_losses
 from dexfg_framework.synth.dataset import GraspDataset
-from dexfg_framework.synth.pipeline import SynthConfig, Synthesizer
 
 ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 ap.add_argument("dataset")
@@ -35,10 +34,9 @@ import importlib.metadata as _md  # noqa: E402
 print(f"torch {torch.__version__}, pytorch_kinematics {_md.version('pytorch_kinematics')}, mujoco "
       f"{_md.version('mujoco')}, numpy {np.__version__}, threads {torch.get_num_threads()}")
 recs = list(GraspDataset.open(folder).records())[:n]
-ev = GraspEvaluator(recs[0]["hand"], recs[0]["category"], EvalConfig(), demo=recs[0].get("demo") or None)
-syn = Synthesizer(recs[0]["hand"], recs[0]["category"], SynthConfig())
+ev = GraspEvaluator(recs[0]["hand"], recs[0]["category"], EvalConfig(), demo=recs[0].get("demo"))
 m = ev.model
-w = replace(LossWeights(), **category_weights(syn.category, "dexfg", recs[0]["hand"]))
+w = replace(LossWeights(), **category_weights(ev.syn.category, "dexfg", recs[0]["hand"]))
 w = replace(w, lambda6=w.lambda6 * pen_x, hand_in_object=w.hand_in_object * pen_x)
 
 
@@ -69,16 +67,13 @@ def score(rr: R.RefineResult, eval_target) -> tuple[bool, float, float, float]:
     return bool(sr["success"]), p, rc, rr.penetration_after * 1000
 
 
-targets: dict = {}
 res: dict[str, list] = {"made": [], "polished": []}
 for rec in recs:
-    et = ev.target_of(dict(rec, _folder=folder))
-    if rec["instance"] not in targets:
-        targets[rec["instance"]] = syn.target_for(syn.category.instance(rec["instance"]))
+    et = ev.target_of(dict(rec, _folder=folder))  # the target the record is scored on is the one polished towards
     q, W = recorded_grasp(m, rec, "optimized")
     made = R.refine_grasp(m, et.obj, q, W, R.RefineConfig())
     res["made"].append(score(made, et))
-    res["polished"].append(score(R.refine_grasp(m, et.obj, *polish(made, targets[rec["instance"]]), R.RefineConfig()), et))
+    res["polished"].append(score(R.refine_grasp(m, et.obj, *polish(made, et), R.RefineConfig()), et))
 for tag, v in res.items():
     a = np.array(v, dtype=float)
     print(tag, f"pen x{pen_x:g} steps {steps}", "SR %.3f P %.3f R %.3f pen_after %.2f mm" % tuple(a.mean(0)), len(v), flush=True)

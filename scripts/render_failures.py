@@ -89,7 +89,7 @@ def _strip(row: dict, cfg: EvalConfig, path: Path) -> str:
     import matplotlib.pyplot as plt
 
     record = row["_record"]
-    ev = GraspEvaluator(record["hand"], record["category"], cfg, demo=record.get("demo") or None)
+    ev = GraspEvaluator(record["hand"], record["category"], cfg, demo=record.get("demo"))
     target = ev.target_of(dict(record, _folder=row["_folder"]))
     q, W, q_cmd, _ = final_grasp(ev.model, record)
     rec = StripRecorder()

@@ -49,7 +49,7 @@ def main(argv=None) -> int:
         if key not in records:
             ap.error(f"{folder}: no record {key!r}")
         record = records[key]
-        which_ev = (record["hand"], record["category"], record.get("demo") or None)
+        which_ev = (record["hand"], record["category"], record.get("demo"))
         if which_ev not in evaluators:
             evaluators[which_ev] = GraspEvaluator(*which_ev[:2], demo=which_ev[2])
         ev = evaluators[which_ev]

@@ -114,8 +114,7 @@ def cmd_synth(args) -> int:
         cat = reg.category(args.category)
         # the category's own weights under the command line's; the config (and its hash) is then final
         own = None if args.paper_weights else category_weights(cat, args.planner, args.hand)
-        demo = cat.demo_path(args.demo).name if args.demo else cat.demo_for(args.hand)
-        cfg = config_with(category_weights=own, demo=None if demo == cat.demo_path().name else demo, **settings)
+        cfg = config_with(category_weights=own, demo=cat.demo_for(args.hand, args.demo), **settings)
         check_output_folder(args.out, {"category": args.category, "config_hash": cfg.hash()})
         reg.hand(args.hand)  # a clear error for an unknown hand before any work
         if args.planner:

@@ -125,9 +125,9 @@ class GraspEvaluator:
     def __init__(self, hand: str, category: str, cfg: EvalConfig = EvalConfig(), registry: Registry | None = None,
                  demo: str | None = None):
         """``demo``: the category's demonstration the records were made from (a record's ``demo``, its
-        file name; None: the first), whose contact functionality is scored against."""
+        file name; None or empty: the first), whose contact functionality is scored against."""
         self.cfg = cfg
-        self.syn = Synthesizer(hand, category, SynthConfig(demo=demo), registry=registry)
+        self.syn = Synthesizer(hand, category, SynthConfig(demo=demo or None), registry=registry)
         self.model = self.syn.model
         self._targets: dict[str, object] = {}
 

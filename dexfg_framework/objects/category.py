@@ -111,13 +111,17 @@ class Category:
                                    f"{', '.join(names)})" + (f". Did you mean {close[0]!r}?" if close else ""))
         return hits[0]
 
-    def demo_for(self, hand: str) -> str | None:
-        """The demonstration ``hand``'s grasps are made from by default (category.yaml's
-        ``synthesis.demos``), as a file name; None for the first (the category's own)."""
-        chosen = (self.spec.synthesis.demos if self.spec.synthesis else {}).get(hand)
-        if chosen is None or self.folder / chosen == self.demo_paths()[0]:
-            return None
-        return (self.folder / chosen).name
+    def demo_for(self, hand: str, name: str | None = None) -> str | None:
+        """The demonstration ``hand``'s grasps are made from, as a config's ``demo``: ``name`` (see
+        :meth:`demo_path`) when given, else the category's choice for the hand (category.yaml's
+        ``synthesis.demos``); its file name, or None for the first (the category's own)."""
+        if not name:
+            name = (self.spec.synthesis.demos if self.spec.synthesis else {}).get(hand)
+            if name is None:
+                return None
+            name = Path(name).name
+        path = self.demo_path(name)
+        return None if path == self.demo_path() else path.name
 
     def weights_path(self, kind: str) -> Path | None:
         rel = self.spec.weights.get(kind)
