@@ -187,7 +187,7 @@ def _setup_job(job):
 
 
 def _synth_job(job):
-    row, category, out, instances, grasps = job
+    row, category, out, instances, grasps, sides = job
     import torch
 
     torch.set_num_threads(1)
@@ -201,7 +201,7 @@ def _synth_job(job):
     # DexFG's rows with the category's own loss weights, as `dexfg synth` (the baselines get none)
     cfg = config_with(planner=planner, grasps=grasps, refine=refine, off=off,
                       category_weights=category_weights(cat, planner, hand), demo=cat.demo_for(hand),
-                      **(overrides[0] if overrides else {}))
+                      contact_sides=sides, **(overrides[0] if overrides else {}))
     test = list(cat.spec.split.test)[:instances]
     try:
         ds = synthesize(hand, category, out, test, cfg)
@@ -221,6 +221,9 @@ def main(argv=None) -> int:
     ap.add_argument("--grasps", type=int, default=5, help="grasps per instance (paper: 5)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--evaluate-only", action="store_true")
+    ap.add_argument("--contact-sides", choices=["facing", "both"], default="both",
+                    help="which object samples within 5 mm of a hand are contact, in synthesis (the demonstration's "
+                         "regions) and in functionality precision / recall alike (SynthConfig, EvalConfig)")
     ap.add_argument("--intro", default="", help="a paragraph for the top of the report (how its data was made)")
     ap.add_argument("--quick", action="store_true",
                     help="one test instance per category and the five comparison rows (Tables V and VI; "
@@ -231,12 +234,14 @@ def main(argv=None) -> int:
     command = ("python benchmarks/run_paper_benchmark.py" + (" --quick" if args.quick else "")
                + (f" --rows {' '.join(args.rows)}" if args.rows else "")
                + (f" --instances {args.instances}" if args.instances != 4 and not args.quick else "")
+               + (f" --contact-sides {args.contact_sides}" if args.contact_sides != "both" else "")
                + f" --out {args.out} --report {args.report}")
     if args.rows is None:
         args.rows = [r for r in ROWS if not (args.quick and (r.startswith(EXTRA_ROW_PREFIXES)
                                                              or r.endswith("_paper_mapping")))]
     out = Path(args.out)
-    jobs = [(r, c, str(out / r / c), args.instances, args.grasps) for r in args.rows for c in args.categories]
+    jobs = [(r, c, str(out / r / c), args.instances, args.grasps, args.contact_sides)
+            for r in args.rows for c in args.categories]
     t0 = time.perf_counter()
     t_setup = 0.0
     if not args.evaluate_only:
@@ -258,8 +263,8 @@ def main(argv=None) -> int:
     from dexfg_framework.evaluate.metrics import EvalConfig
     from dexfg_framework.evaluate.report import evaluate_datasets, markdown_tables, summarise, write_report
 
-    cfg = EvalConfig()
-    folders = [folder for _, _, folder, _, _ in jobs if (Path(folder) / "manifest.json").is_file()]
+    cfg = EvalConfig(contact_sides=args.contact_sides)
+    folders = [folder for _, _, folder, *_ in jobs if (Path(folder) / "manifest.json").is_file()]
     t1 = time.perf_counter()
     results = evaluate_datasets(folders, cfg, args.workers)
     print(f"eval  {len(results)} grasps in {time.perf_counter() - t1:.1f} s", flush=True)

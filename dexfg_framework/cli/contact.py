@@ -20,6 +20,9 @@ def add_parser(sub) -> None:
     c.add_argument("--save", help="write the contact maps to this .npz")
     c.add_argument("--json", action="store_true", help="print the per-segment counts as JSON")
     c.add_argument("--points", type=int_at_least(1), default=2048, help="object surface samples")
+    c.add_argument("--contact-sides", choices=["facing", "both"], default="both",
+                   help="which samples within 5 mm of the hand are contact points: facing (those the hand lies in "
+                        "front of, not the far face of a thin part) or both (every one, default)")
     add_threads(c)
     c.set_defaults(func=cmd_contact)
 
@@ -65,7 +68,7 @@ def cmd_contact(args) -> int:
     demo = _demo_for(args)
     if args.out and not args.out.lower().endswith(".png"):
         raise DexfgError(f"--out {args.out!r}: name the picture *.png")
-    maps = extract_contact(demo.object, demo.hand, ContactParams(n_object_points=args.points))
+    maps = extract_contact(demo.object, demo.hand, ContactParams(n_object_points=args.points, sides=args.contact_sides))
     obj, hand, how = demo.object, demo.hand, "demonstrated"
     if args.instance is not None and args.mesh:
         raise DexfgError("give --instance or --mesh, not both")

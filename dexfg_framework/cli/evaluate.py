@@ -19,6 +19,10 @@ def add_parser(sub) -> None:
     e.add_argument("--masses", choices=["category", "solid"], default="category",
                    help="object masses in the SR and OD protocols: each category's real mass (category.yaml "
                         "mass:, default) or solid at 1000 kg/m3 (density x volume, the earlier setting)")
+    e.add_argument("--contact-sides", choices=["facing", "both"], default="both",
+                   help="functionality precision / recall: which object samples within 5 mm of a hand count, the "
+                        "robot's and the demonstration's alike: facing (those the hand lies in front of) or both "
+                        "(every one, default)")
     add_threads(e, per_worker=True)
     e.set_defaults(func=cmd_eval)
 
@@ -39,7 +43,7 @@ def cmd_eval(args) -> int:
     from dexfg_framework.cli.common import damaged_exit, print_problem
     from dexfg_framework.synth.dataset import GraspDataset
 
-    cfg = EvalConfig(masses=args.masses)
+    cfg = EvalConfig(masses=args.masses, contact_sides=args.contact_sides)
     if args.no_sim:
         cfg = replace(cfg, simulate=False)
     datasets = [GraspDataset.open(f, on_problem=print_problem) for f in args.folders]  # all checked before any work

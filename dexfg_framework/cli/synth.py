@@ -36,6 +36,10 @@ def add_parser(sub) -> None:
                    help="the category's demonstration to make the grasps from, by file name or its first part "
                         "(e.g. use); default: the one the category names for this hand (synthesis.demos in its "
                         "category.yaml), else its first")
+    s.add_argument("--contact-sides", choices=["facing", "both"], default=None,
+                   help="which object samples within 5 mm of the demonstrating hand are its contact points: "
+                        "facing (those the hand lies in front of, not the far face of a thin wall or blade) "
+                        "or both (every one; default)")
     s.add_argument("--no-refine", action="store_true", help="skip the MuJoCo refinement")
     s.add_argument("--refine-mode", choices=["reset", "approach"], default=None,
                    help="reset: the grasp placed and resolved by MuJoCo (default); approach: backed off, moved in, closed")
@@ -100,7 +104,8 @@ def cmd_synth(args) -> int:
     settings = dict(steps=args.steps, seeds=args.seeds, init=args.init, refine=not args.no_refine,
                     seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
                     refine_mode=args.refine_mode, weights=weight_arguments(args.weight),
-                    close_deg=args.close_deg, free_finger_weight=args.free_finger_weight)
+                    close_deg=args.close_deg, free_finger_weight=args.free_finger_weight,
+                    contact_sides=args.contact_sides)
     config_with(**settings)  # the arguments checked before anything else
     # --out first: a file, an uncreatable path, another run's dataset or a second writer is refused
     # before the registry, the hand and the category are loaded

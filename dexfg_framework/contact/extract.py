@@ -9,7 +9,11 @@ The paper writes d without a unit; with d in centimetres the map is 1 at contact
 5 mm, 0.24 at 1 cm and 0.04 at 2 cm (in metres it would stay above 0.99 for every point
 of a hand-sized scene), so ``contact_scale`` is 2 per cm = 200 per metre.
 
-* Contact points O^c: samples within ``contact_distance`` of the hand.
+* Contact points O^c: samples within ``contact_distance`` of the hand. With ``sides="facing"``
+  only those the hand lies in front of (:func:`faces_hand`): a finger on one face of a part thinner
+  than the distance (a key's blade, a mug's wall) comes within it of the far face too, which it
+  does not touch. ``sides="both"`` counts every sample within the distance (as before).
+  Omega_O itself is the paper's equation either way.
 * Knuckle-level labels: each p in O^c takes the segment of its nearest hand sample,
   argmin_j min_{x in P^{M_h^j}} ||p - x||^2 (Alg. 1, line 5).
 * Anchor labels: pi(p) = the nearest anchor, Delta(p) = ||p - pi(p)||^2; O^{A_i} are the
@@ -30,6 +34,7 @@ from scipy.spatial import cKDTree
 
 from dexfg_framework import canonical
 from dexfg_framework.atomic import atomic_path
+from dexfg_framework.errors import DexfgError
 
 if TYPE_CHECKING:
     from dexfg_framework.contact.posed_hand import PosedHand
@@ -43,6 +48,12 @@ class ContactParams:
     contact_scale: float = 200.0  # per metre: the paper's sigmoid(2 d) with d in cm
     contact_distance: float = 0.005  # m: O^c and M_h^c
     anchor_radius: float = 0.02  # m: a contact point joins O^{A_i} within this of anchor i
+    sides: str = "both"  # O^c: "facing" (samples the hand lies in front of) or "both" (any within the distance)
+
+
+CONTACT_SIDES = ("facing", "both")
+TOUCH_DISTANCE = 1e-3  # m: a sample this close to the hand counts as touched from either side
+_SIDE_STEP = 5e-4  # m: the step along the normal that tells which side the hand lies on
 
 
 ArrayT = TypeVar("ArrayT", np.ndarray, torch.Tensor)
@@ -58,12 +69,36 @@ def contact_value(d: ArrayT, scale: float = 200.0) -> ArrayT:
     return 1.0 - 2.0 * (1.0 / (1.0 + np.exp(-scale * d)) - 0.5)
 
 
+def faces_hand(signed_distance, points: ArrayT, normals: ArrayT, distance: ArrayT,
+               contact_distance: float) -> ArrayT:
+    """(N,) bool: which of the (N, 3) object samples with outward ``normals`` have the hand in front
+    of them: within TOUCH_DISTANCE of it (``distance``, (N,), metres; either side), or their nearest
+    hand point on the outer side (the distance falls as the sample moves out along its normal), or
+    some part of the hand inside the ball of radius contact_distance / 2 that touches the surface at
+    the sample from outside (every point of which is within ``contact_distance`` of the sample, in
+    front of it; so a finger on the far face of a thin part, the nearest, does not hide one in front).
+    ``signed_distance``: (..., 3) -> (...) distance to the hand, of the array type of ``points``
+    (NumPy or torch)."""
+    ahead = signed_distance(points + _SIDE_STEP * normals)
+    behind = signed_distance(points - _SIDE_STEP * normals)
+    r = contact_distance / 2
+    in_front = signed_distance(points + r * normals) <= r
+    return (distance <= TOUCH_DISTANCE) | (ahead <= behind) | in_front
+
+
+def check_sides(sides: str, where: str = "contact sides") -> str:
+    """``sides`` if it is one of CONTACT_SIDES, else a DexfgError naming ``where`` and the value."""
+    if sides not in CONTACT_SIDES:
+        raise DexfgError(f"{where} {sides!r}: give one of {', '.join(CONTACT_SIDES)}")
+    return sides
+
+
 @dataclass
 class ContactMaps:
     """Everything extracted from one demonstration (object frame, metres).
 
-    Object side, (N,) per sample: distance to the hand (clamped at 0), contact value, in-contact
-    flag, segment label (-1 off contact), nearest anchor index into ``anchor_names`` (-1 off
+    Object side, (N,) per sample: distance to the hand (clamped at 0), contact value, whether the
+    hand lies in front of it (:func:`faces_hand`), in-contact flag, segment label (-1 off contact), nearest anchor index into ``anchor_names`` (-1 off
     contact or beyond ``anchor_radius``) and its distance. Hand side, (P,) per hand sample.
     """
 
@@ -83,6 +118,11 @@ class ContactMaps:
     anchor_names: list[str]
     anchors: np.ndarray
     params: ContactParams = field(default_factory=ContactParams)
+    object_faces_hand: np.ndarray | None = None  # (N,) bool; None in maps saved before it: all
+
+    def __post_init__(self):
+        if self.object_faces_hand is None:
+            self.object_faces_hand = np.ones(len(self.object_points), dtype=bool)
 
     def segment_counts(self) -> dict[str, int]:
         """Object contact points per canonical segment (segments with none left out)."""
@@ -138,7 +178,9 @@ def extract_contact(obj: ObjectMesh, hand: PosedHand, params: ContactParams = Co
     P, N = obj.sample_surface(params.n_object_points, params.seed)
     d_obj = np.maximum(hand.signed_distance(P), 0.0)
     omega_o = contact_value(d_obj, params.contact_scale)
-    in_contact = d_obj <= params.contact_distance
+    near = d_obj <= params.contact_distance
+    facing = faces_hand(hand.signed_distance, P, N, d_obj, params.contact_distance)
+    in_contact = near & facing if check_sides(params.sides, "ContactParams.sides") == "facing" else near
 
     labelled = hand.segment >= 0
     seg = np.full(len(P), -1, dtype=np.int64)
@@ -161,4 +203,4 @@ def extract_contact(obj: ObjectMesh, hand: PosedHand, params: ContactParams = Co
         object_in_contact=in_contact, object_segment=seg, object_anchor=anchor, object_anchor_distance=anchor_d,
         hand_points=hand.points, hand_segment=hand.segment, hand_distance=d_hand,
         hand_contact=contact_value(d_hand, params.contact_scale), hand_in_contact=d_hand <= params.contact_distance,
-        anchor_names=list(hand.anchor_names), anchors=hand.anchors, params=params)
+        anchor_names=list(hand.anchor_names), anchors=hand.anchors, params=params, object_faces_hand=facing)

@@ -4,9 +4,10 @@ Per grasp (the refined grasp when the record has one, else the optimised one): S
 (:mod:`~dexfg_framework.evaluate.protocol`), eps-quality (:mod:`~dexfg_framework.contact.quality`),
 hand rotation distance 2 arccos |<p, q>| to the demonstration's palm orientation, penetration and
 self-penetration depth and volume (:mod:`~dexfg_framework.evaluate.penetration`), and functionality
-precision / recall: the object samples the grasp touches (hand within ``contact_distance``) against
-those the demonstration touches, diffused to this instance (contact of fingers the hand does not
-have left out).
+precision / recall: the object samples the grasp touches (hand within ``contact_distance``; with
+``contact_sides`` "facing", only the samples the hand lies in front of) against those the
+demonstration touches, counted the same way and diffused to this instance (contact of fingers the
+hand does not have left out).
 """
 from __future__ import annotations
 
@@ -23,7 +24,7 @@ import torch
 
 from dexfg_framework.contact import quality
 from dexfg_framework.contact.author import pose_to_wrist
-from dexfg_framework.contact.extract import contact_value
+from dexfg_framework.contact.extract import check_sides, contact_value, faces_hand
 from dexfg_framework.errors import DexfgError
 from dexfg_framework.evaluate.penetration import hand_object_penetration, self_penetration
 from dexfg_framework.evaluate.protocol import SimProtocol, object_displacement, object_mass, simulate_success
@@ -49,6 +50,9 @@ class EvalConfig:
     q1_lambda_torque: float = quality.QualitySettings.q1_lambda_torque
     q1_contact: float = quality.QualitySettings.q1_contact
     contact_distance: float = 0.005  # m: functionality contact (the demonstration's, ContactParams)
+    # which samples within it count, for the robot and the demonstration alike: "facing" (those the
+    # hand lies in front of, not the far face of a part thinner than the distance) or "both"
+    contact_sides: str = "both"
     voxel: float = 0.0025  # m: the paper's 0.25 cm voxels
     simulate: bool = True
     # object masses in the SR and OD protocols: "category" (its category.yaml's real mass, whatever
@@ -60,11 +64,21 @@ class EvalConfig:
         return asdict(self)
 
     def hash(self) -> str:
-        return hashlib.sha256(json.dumps(self.as_dict(), sort_keys=True).encode()).hexdigest()[:16]
+        """The settings' identity (cached evaluations are kept by it); a setting added later is left
+        out where it has the value that behaves as before, so earlier evaluations stay valid."""
+        d = self.as_dict()
+        for key, neutral in EVAL_HASH_NEUTRAL.items():
+            if d.get(key) == neutral:
+                d.pop(key)
+        return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:16]
 
     def quality_settings(self) -> quality.QualitySettings:
         return quality.QualitySettings(self.mu, self.cone_edges, self.eps_contact_distance, self.eps_cluster,
                                        self.eps_points, self.q1_mu, self.q1_lambda_torque, self.q1_contact)
+
+
+#: EvalConfig settings added after evaluations were cached, and the value that behaves as before
+EVAL_HASH_NEUTRAL: dict[str, object] = {"contact_sides": "both"}
 
 
 def hand_rotation_distance(q1, q2) -> float:
@@ -85,14 +99,44 @@ def functionality(touched: np.ndarray, demo: np.ndarray) -> tuple[float, float]:
     return float(precision), float(recall)
 
 
-def demonstration_touches(object_contact, contact_distance: float) -> np.ndarray:
-    """(N,) bool: the object samples the demonstration touches, for functionality precision and
-    recall: its diffused contact map (N,) at least the map's value at ``contact_distance`` (metres;
-    :func:`~dexfg_framework.contact.extract.contact_value`), i.e. the samples the human hand came
-    within that distance of, as the grasp's touched samples are those the robot hand is within it of.
-    The one definition: the evaluator and DexFG-Net's ranking both use it."""
-    c = object_contact.detach().cpu().numpy() if isinstance(object_contact, torch.Tensor) else np.asarray(object_contact)
-    return c >= float(contact_value(np.array(contact_distance))) - 1e-6
+def soft_functionality(grasp_map: np.ndarray, demo_map: np.ndarray) -> tuple[float, float]:
+    """Precision and recall of two (N,) contact maps in [0, 1] (the paper's Omega_O, no threshold) as
+    fuzzy sets: sum min(grasp, demo) over the grasp's sum and over the demonstration's. A reading of
+    the paper's "similarity of contact maps" that needs no contact distance (``bench_recall.py``
+    reports it beside the thresholded one; the evaluator's is :func:`functionality`)."""
+    g, d = np.asarray(grasp_map, float), np.asarray(demo_map, float)
+    both = float(np.minimum(g, d).sum())
+    return (both / g.sum() if g.sum() > 0 else 0.0), (both / d.sum() if d.sum() > 0 else 1.0)
+
+
+def demonstration_touches(target, contact_distance: float) -> np.ndarray:
+    """(N,) bool: the object samples of ``target`` (a GraspTarget) the demonstration touches, for
+    functionality precision and recall: its diffused contact map at least the map's value at
+    ``contact_distance`` (metres; :func:`~dexfg_framework.contact.extract.contact_value`), i.e. the
+    samples the human hand came within that distance of, and where the target counts only the
+    samples facing the hand (ContactParams.sides "facing"), those the hand lay in front of. The
+    grasp's touched samples are counted the same way (:func:`grasp_touches`). The one definition:
+    the evaluator and DexFG-Net's ranking both use it."""
+    c = target.object_contact.detach().cpu().numpy()
+    touched = c >= float(contact_value(np.array(contact_distance))) - 1e-6
+    if target.object_facing is not None:
+        touched &= target.object_facing.cpu().numpy()
+    return touched
+
+
+def grasp_touches(model: HandModel, T_world_link: torch.Tensor, target, contact_distance: float) -> np.ndarray:
+    """(B, N) bool: the object samples of ``target`` the B posed hands (``T_world_link``, frame-first
+    link poses of :meth:`HandModel.forward_kinematics`) touch: within ``contact_distance`` of the
+    hand and, where the target counts only samples facing the hand, with the hand in front of them
+    (:func:`~dexfg_framework.contact.extract.faces_hand`), as :func:`demonstration_touches` counts
+    the demonstration's."""
+    x = target.object_points.to(T_world_link)[None].expand(T_world_link.shape[1], -1, -1)
+    d = model.signed_distance(T_world_link, x)
+    touched = d <= contact_distance
+    if target.object_facing is not None:
+        n = target.object_normals.to(T_world_link)[None]
+        touched &= faces_hand(lambda p: model.signed_distance(T_world_link, p), x, n, d, contact_distance)
+    return touched.cpu().numpy()
 
 
 def grasp_quality(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, obj: ObjectMesh,
@@ -127,7 +171,9 @@ class GraspEvaluator:
         """``demo``: the category's demonstration the records were made from (a record's ``demo``, its
         file name; None or empty: the first), whose contact functionality is scored against."""
         self.cfg = cfg
-        self.syn = Synthesizer(hand, category, SynthConfig(demo=demo or None), registry=registry)
+        check_sides(self.cfg.contact_sides, "EvalConfig.contact_sides")
+        self.syn = Synthesizer(hand, category, SynthConfig(demo=demo or None, contact_sides=self.cfg.contact_sides),
+                               registry=registry)
         self.model = self.syn.model
         self._targets: dict[str, object] = {}
 
@@ -173,8 +219,8 @@ class GraspEvaluator:
         those the demonstration touches (its diffused contact map at least the map's value there)."""
         model = self.model
         dist = self.cfg.contact_distance if contact_distance is None else contact_distance
-        d = model.signed_distance(model.forward_kinematics(q, W), target.object_points.double()[None])[0].numpy()
-        return functionality(d <= dist, demonstration_touches(target.object_contact, dist))
+        T = model.forward_kinematics(q.double(), W.double())
+        return functionality(grasp_touches(model, T, target, dist)[0], demonstration_touches(target, dist))
 
     @torch.no_grad()
     def evaluate(self, record: dict) -> dict:

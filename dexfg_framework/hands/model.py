@@ -452,6 +452,12 @@ class HandModel:
         return torch.stack([centre - half, centre + half], -2)
 
     @property
+    def shape_segments(self) -> np.ndarray:
+        """(S,) canonical segment index of each collision shape's link (-1: none), in the order of
+        :meth:`shape_signed_distance`'s last axis."""
+        return self.link_segment[self._shape_link]
+
+    @property
     def shape_links(self) -> list[str]:
         """Link of each shape, in the order of :meth:`shape_signed_distance`'s last axis."""
         return [self.link_names[i] for i in self._shape_link]

@@ -29,7 +29,7 @@ from dexfg_framework import __version__
 from dexfg_framework.atomic import atomic_path
 from dexfg_framework.contact.posed_hand import PosedHand
 from dexfg_framework.contact.render import render_grasp_views
-from dexfg_framework.evaluate.metrics import demonstration_touches, functionality
+from dexfg_framework.evaluate.metrics import demonstration_touches, functionality, grasp_touches
 from dexfg_framework.nets.data import hand_depth
 from dexfg_framework.nets.features import RefineFeatures, object_input
 from dexfg_framework.nets.grasp import GraspCoder
@@ -142,13 +142,13 @@ class NetPlanner:
         q, W = self.coder.decode(g)
         sampling = time.perf_counter() - t0
         T = self.model.forward_kinematics(q, W)
-        d = self.model.signed_distance(T, target.object_points.to(q)[None].expand(n, -1, -1)).cpu().numpy()
+        touched = grasp_touches(self.model, T, target, cfg.contact_distance)  # as the evaluator counts it
         depth = hand_depth(self.model, target, q, W).cpu().numpy()
-        demo = demonstration_touches(target.object_contact, cfg.contact_distance)  # as the evaluator counts it
+        demo = demonstration_touches(target, cfg.contact_distance)
         q0, W0 = self.coder.decode(g0)
         rows = []
         for i in range(n):
-            p, r = functionality(d[i] <= cfg.contact_distance, demo)
+            p, r = functionality(touched[i], demo)
             f1 = 2 * p * r / (p + r) if p + r > 0 else 0.0
             rows.append(PlannedGrasp(q[i:i + 1].cpu(), W[i:i + 1].cpu(), f1, p, r, float(depth[i]),
                                      q0[i:i + 1].cpu(), W0[i:i + 1].cpu()))

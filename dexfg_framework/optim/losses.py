@@ -17,6 +17,12 @@
   covered, not just touched: sum_i mean_{o in O^{M^i}} dis(o, M^i). It raises the optimised
   grasps' functionality recall (0.55 to 0.79 at weight 30, Allegro, docs/evaluation/README.md)
   but the MuJoCo refinement gives most of that back, so it is not the default.
+  Optional (``surface_coverage``, off by default, issue 19.4): the same region covered from the
+  surface: sum_i mean_{o in O^{M^i}} relu(SDF_{M^i}(o) - m), the exact distance of each region sample
+  to segment i's collision shapes beyond a margin m (``coverage_margin``, cm, below the 5 mm contact
+  distance), so a segment is pulled until its region lies within m of it and no deeper, and the
+  penetration terms keep it on the surface (``coverage`` measures to the segment's surface samples
+  and pulls as long as the mean falls, into the object).
 * L_A, anchors: sum_i [dis(A^i, O^{A^i}) > d2] * dis(A^i, O^{A^i}).
 * L_G, gesture: lambda3 |q - q^|_1 + lambda4 |t - t^|_1 + lambda5 D(R, R^) (quaternion distance).
 * L_IP, interpenetration: lambda6 * sum relu(-SDF_hand(object samples)); also (an addition,
@@ -54,6 +60,8 @@ class LossWeights:
     hand_map: float = 1.0  # |Omega_M - Omega_M^|
     lambda1: float = 5.0  # pair-wise attraction
     coverage: float = 0.0  # each region sample to its segment (mean, cm): the region covered, not just touched
+    surface_coverage: float = 0.0  # each region sample's distance to its segment beyond coverage_margin (mean)
+    coverage_margin: float = 0.3  # cm: surface_coverage asks no closer than this
     lambda2: float = 2.0  # non-pair repulsion
     d1: float = 2.5  # cm, repulsion truncation
     demo_floor: float = 1.0  # 1: truncate each pair at min(d1, the demonstration's own distance); 0: at d1
@@ -140,8 +148,10 @@ def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target:
         floor = torch.clamp(sep, max=w.d1) if w.demo_floor else torch.full_like(sep, w.d1)
         out["repulsion"] = (torch.minimum(d, floor) * (~same & valid)).sum((1, 2))
         out["coverage"] = _coverage(hand.reshape(*idx.shape, 3), reg, same & valid) if w.coverage else zero
+        out["surface_coverage"] = (_surface_coverage(model, T, idx, reg, same & valid, w.coverage_margin)
+                                   if w.surface_coverage else zero)
     else:
-        out["attraction"], out["repulsion"], out["coverage"] = zero, zero, zero
+        out["attraction"], out["repulsion"], out["coverage"], out["surface_coverage"] = zero, zero, zero, zero
 
     # anchors: each active anchor to the nearest point of its contact region
     am = t["anchor_mask"]
@@ -160,11 +170,33 @@ def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target:
 
     out["total"] = (w.object_map * out["object_map"] + w.hand_map * out["hand_map"]
                     + w.lambda1 * out["attraction"] - w.lambda2 * out["repulsion"] + w.coverage * out["coverage"]
-                    + w.anchor * out["anchor"]
+                    + w.surface_coverage * out["surface_coverage"] + w.anchor * out["anchor"]
                     + w.lambda3 * out["gesture_joints"] + w.lambda4 * out["gesture_translation"]
                     + w.lambda5 * out["gesture_rotation"] + w.lambda6 * out["interpenetration"]
                     + w.hand_in_object * out["hand_in_object"] + w.lambda7 * out["self_penetration"])
     return out
+
+
+def _surface_coverage(model: HandModel, T: torch.Tensor, idx: torch.Tensor, reg: torch.Tensor, same: torch.Tensor,
+                      margin: float) -> torch.Tensor:
+    """(B,) sum over segments of the mean over their own region's samples of relu(d - margin), d the
+    exact distance (cm) of the sample to the segment's collision shapes.
+
+    T: (B, L, 4, 4) link poses; idx: (B, nS, Ks) each pair row's hand-sample indices (their segment
+    is the row's); reg: (B, nR, Kr, 3) region samples; same: (B, nS, nR) bool, a segment's own
+    (valid) region; margin: cm.
+    """
+    B, nS = idx.shape[:2]
+    has = same.any(-1)  # (B, nS)
+    own = same.float().argmax(-1)  # (B, nS)
+    r = torch.gather(reg, 1, own[..., None, None].expand(-1, -1, reg.shape[2], 3))  # (B, nS, Kr, 3)
+    seg = torch.as_tensor(model.surface.segment, device=idx.device)[idx[:, :, 0]]  # (B, nS) canonical ids
+    shape_seg = torch.as_tensor(model.shape_segments, device=idx.device)  # (S,)
+    d = model.shape_signed_distance(T, r.reshape(B, -1, 3)).reshape(B, nS, r.shape[2], -1)  # (B, nS, Kr, S)
+    mine = (shape_seg[None, None, :] == seg[:, :, None])[:, :, None, :]  # (B, nS, 1, S)
+    d = torch.where(mine, d, torch.full_like(d, float("inf"))).amin(-1)  # (B, nS, Kr) metres
+    d = torch.where(torch.isfinite(d), d, torch.zeros_like(d))  # a segment without shapes asks nothing
+    return (torch.relu(d * CM - margin).mean(-1) * has).sum(1)
 
 
 def _coverage(hand: torch.Tensor, reg: torch.Tensor, same: torch.Tensor) -> torch.Tensor:

@@ -53,6 +53,10 @@ class GraspTarget:
     sdf: Callable[[torch.Tensor], torch.Tensor]  # the object's SDF (an SDFGrid): (..., 3) -> (...), metres
     # (segment, region segment) -> how far the demonstrating hand's segment was from that region, cm
     demo_separation: dict[tuple[int, int], float] = field(default_factory=dict)
+    # (N,) bool: the samples the demonstrating hand lies in front of, where its contact counts
+    # (ContactParams.sides "facing"); None: all of them ("both")
+    object_facing: torch.Tensor | None = None
+    object_normals: torch.Tensor | None = None  # (N, 3) outward normals of object_points
     _index: dict = field(default_factory=dict, repr=False)
 
     def to(self, device: torch.device | str) -> GraspTarget:
@@ -64,7 +68,9 @@ class GraspTarget:
         move = {k: v.to(device) for k, v in self.segment_regions.items()}
         return GraspTarget(self.obj, self.object_points.to(device), self.object_contact.to(device), move,
                            {k: v.to(device) for k, v in self.anchor_regions.items()}, dict(self.hand_segment_contact),
-                           self.sdf, dict(self.demo_separation))
+                           self.sdf, dict(self.demo_separation),
+                           None if self.object_facing is None else self.object_facing.to(device),
+                           None if self.object_normals is None else self.object_normals.to(device))
 
     def as_batch(self, model: HandModel) -> TargetBatch:
         """This target alone as a :class:`TargetBatch` (built once per hand)."""
@@ -186,7 +192,9 @@ def make_target(maps: ContactMaps, obj: ObjectMesh, finger_map: dict[str, str], 
     sobj = obj.scaled(scale)
     return GraspTarget(sobj, torch.as_tensor(P, dtype=torch.float32), torch.as_tensor(contact, dtype=torch.float32),
                        {s: pick(r) for s, r in regions.items()}, {a: pick(r) for a, r in anchors.items()},
-                       hand_contact, sobj.sdf_grid(sdf_resolution), separation)
+                       hand_contact, sobj.sdf_grid(sdf_resolution), separation,
+                       torch.as_tensor(maps.object_faces_hand) if maps.params.sides == "facing" else None,
+                       torch.as_tensor(maps.object_normals, dtype=torch.float32))
 
 
 def _pad(tensors: list[torch.Tensor], length: int) -> tuple[torch.Tensor, torch.Tensor]:

@@ -204,4 +204,5 @@ def diffuse_contact(maps: ContactMaps, src: ObjectMesh, dst: ObjectMesh, corr: C
     return replace(maps, object_points=pts, object_normals=nrm, object_distance=maps.object_distance[idx],
                    object_contact=maps.object_contact[idx], object_in_contact=maps.object_in_contact[idx],
                    object_segment=maps.object_segment[idx], object_anchor=maps.object_anchor[idx],
-                   object_anchor_distance=maps.object_anchor_distance[idx])
+                   object_anchor_distance=maps.object_anchor_distance[idx],
+                   object_faces_hand=None if maps.object_faces_hand is None else maps.object_faces_hand[idx])

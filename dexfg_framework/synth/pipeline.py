@@ -21,7 +21,7 @@ import torch
 from dexfg_framework import __version__
 from dexfg_framework.atomic import atomic_path
 from dexfg_framework.contact.demo import load_demo
-from dexfg_framework.contact.extract import extract_contact
+from dexfg_framework.contact.extract import ContactParams, check_sides, extract_contact
 from dexfg_framework.contact.posed_hand import PosedHand
 from dexfg_framework.contact.render import render_grasp_views
 from dexfg_framework.errors import DexfgError
@@ -59,6 +59,9 @@ class SynthConfig:
     refinement: RefineConfig = field(default_factory=RefineConfig)
     #: the category's demonstration the grasps are made from (its file name); None: the first
     demo: str | None = None
+    #: which object samples within the contact distance are the demonstration's contact points O^c
+    #: (its segment and anchor regions): "facing" (those the hand lies in front of) or "both"
+    contact_sides: str = "both"
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -80,9 +83,10 @@ class SynthConfig:
 
 #: Settings added after datasets were made with this config, and the value that behaves as before.
 HASH_NEUTRAL: dict[tuple[str, ...], object] = {
-    ("optim", "weights", "coverage"): 0.0, ("refinement", "close_deg"): 0.0,
+    ("optim", "weights", "coverage"): 0.0, ("optim", "weights", "surface_coverage"): 0.0,
+    ("optim", "weights", "coverage_margin"): 0.3, ("refinement", "close_deg"): 0.0,
     ("refinement", "close_prismatic"): 0.01, ("refinement", "close_contact_steps"): 300,
-    ("mapping", "free_finger_weight"): 1.0, ("demo",): None}
+    ("mapping", "free_finger_weight"): 1.0, ("demo",): None, ("contact_sides",): "both"}
 
 
 def pose_record(W: torch.Tensor) -> dict:
@@ -127,7 +131,8 @@ class Synthesizer:
         self.demo = load_demo(self.category.demo_path(config.demo), self.registry, category=self.category)
         #: the demonstrating HandModel, its (1, Jh) joints and (1, 4, 4) palm pose (object frame)
         self.human, self.demo_q, self.demo_wrist = self.demo.by_hand()
-        self.maps = extract_contact(self.demo.object, self.demo.hand)
+        sides = check_sides(config.contact_sides, "contact sides")
+        self.maps = extract_contact(self.demo.object, self.demo.hand, ContactParams(sides=sides))
         self.finger_contact = finger_contact_counts(self.maps)  # demo contact points per human finger
         self.finger_map = finger_assignment(self.model, self.finger_contact)
         self._corr = None
@@ -453,14 +458,16 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
                 off: tuple[str, ...] = (), planner: str | None = None, grasps: int | None = None,
                 refine_mode: str | None = None, weights: dict[str, float] | None = None,
                 close_deg: float | None = None, free_finger_weight: float | None = None,
-                category_weights: dict[str, float] | None = None, demo: str | None = None) -> SynthConfig:
+                category_weights: dict[str, float] | None = None, demo: str | None = None,
+                contact_sides: str | None = None) -> SynthConfig:
     """A SynthConfig with CLI-style overrides (``category_weights``: a category's own loss weights,
     :func:`~dexfg_framework.optim.losses.category_weights`, applied first; ``off``: loss weights, or the paper's terms L_C, L_A,
     L_G, L_IP, L_SP, set to 0; ``weights``: loss weights by name, e.g. ``{"coverage": 30}``;
     ``close_deg``: the refinement's closing step, degrees, 0 for none; ``free_finger_weight``: the
     mapping's weight for the fingers that do not touch the object in the demonstration; ``demo``: the
     category's demonstration to use, by file name, None for the first, e.g. a category's choice for
-    the hand, :meth:`~dexfg_framework.objects.category.Category.demo_for`)."""
+    the hand, :meth:`~dexfg_framework.objects.category.Category.demo_for`; ``contact_sides``: which
+    samples are the demonstration's contact points, :class:`SynthConfig`)."""
     off = tuple(w for name in off for w in LOSS_GROUPS.get(name, (name,)))
     optim = base.optim
     for flag, value, least in (("--steps", steps, 0), ("--seeds", seeds, 1), ("--seed", seed, 0)):
@@ -512,6 +519,8 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
         if not isinstance(demo, str) or not demo.strip():
             raise DexfgError(f"--demo {demo!r}: give a demonstration's file name")
         kw["demo"] = demo
+    if contact_sides is not None:
+        kw["contact_sides"] = check_sides(contact_sides, "--contact-sides")
     if grasps is not None:
         if grasps < 1:
             raise DexfgError(f"--grasps {grasps}: give at least 1")

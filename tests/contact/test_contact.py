@@ -111,3 +111,51 @@ def test_bad_hand_mesh_files_are_refused(tmp_path, bad, message):
     np.savez(tmp_path / "g.npz", vertices=np.zeros((3, 3)))
     with pytest.raises(SpecError, match="field 'faces'"):
         PosedHand.from_mesh_file(tmp_path / "g.npz")
+
+
+def _pinch_scene(tmp_path):
+    """A 10 x 6 cm plate 3 mm thick (top z = 0, under the contact distance) pinched off-centre: the
+    index distal sphere rests on the top face at x = -3 cm, the thumb distal sphere on the bottom
+    face at x = +3 cm."""
+    plate = trimesh.creation.box(extents=(0.10, 0.06, 0.003))
+    plate.apply_translation((0, 0, -0.0015))
+    parts, seg = [], []
+    for x, z, s in ((-0.03, 0.008, SEG["index_distal"]), (0.03, -0.003 - 0.008, SEG["thumb_distal"])):
+        ball = trimesh.creation.icosphere(4, radius=0.008)
+        ball.apply_translation((x, 0, z))
+        parts.append(ball)
+        seg.append(np.full(len(ball.vertices), s))
+    hand = trimesh.util.concatenate(parts)
+    anchors = np.full((41, 3), np.nan)
+    path = tmp_path / "pinch.npz"
+    np.savez(path, vertices=hand.vertices, faces=hand.faces, vertex_segment=np.concatenate(seg), anchors=anchors)
+    return ObjectMesh("thin_plate", plate), PosedHand.from_mesh_file(path)
+
+
+def test_contact_on_a_thin_part_counts_the_face_the_finger_is_on_not_the_one_behind_it(tmp_path):
+    """Through a 3 mm plate each finger comes within 5 mm of both faces: "both" counts the face
+    behind it as touched too, "facing" only the face the finger rests on (and the thumb's face
+    below, where the thumb is), so the index's region holds no sample of the bottom face."""
+    obj, hand = _pinch_scene(tmp_path)
+    params = dict(n_object_points=6000, seed=2)
+    both = extract_contact(obj, hand, ContactParams(**params, sides="both"))
+    facing = extract_contact(obj, hand, ContactParams(**params, sides="facing"))
+    P = both.object_points
+    top, bottom = P[:, 2] > -1e-4, P[:, 2] < -0.003 + 1e-4
+    under_index, under_thumb = np.abs(P[:, 0] + 0.03) < 0.004, np.abs(P[:, 0] - 0.03) < 0.004
+    # the contact map itself is the paper's equation either way
+    np.testing.assert_allclose(both.object_contact, facing.object_contact, atol=1e-12)
+    assert both.object_in_contact[bottom & under_index].sum() > 5 and both.object_in_contact[top & under_thumb].sum() > 5
+    assert not facing.object_in_contact[bottom & under_index].any()
+    assert not facing.object_in_contact[top & under_thumb].any()
+    assert facing.object_in_contact[top & under_index].sum() == both.object_in_contact[top & under_index].sum()
+    assert facing.object_in_contact[bottom & under_thumb].sum() == both.object_in_contact[bottom & under_thumb].sum()
+    assert set(np.unique(facing.object_segment[bottom & facing.object_in_contact])) == {SEG["thumb_distal"]}
+    assert set(np.unique(facing.object_segment[top & facing.object_in_contact])) == {SEG["index_distal"]}
+    # maps saved before the flag existed load as "every sample faces the hand"
+    path = facing.save(tmp_path / "maps.npz")
+    np.testing.assert_array_equal(ContactMaps.load(path).object_faces_hand, facing.object_faces_hand)
+    with np.load(path) as z:
+        old = {k: z[k] for k in z.files if k != "object_faces_hand"}
+    np.savez(tmp_path / "old.npz", **old)
+    assert ContactMaps.load(tmp_path / "old.npz").object_faces_hand.all()

@@ -304,3 +304,47 @@ def test_dexgraspnet_q1_is_the_capped_in_radius_with_the_zero_wrench():
     assert q1_dexgraspnet(FACES[:2], _inward(FACES[:2]), np.zeros(3)) == 0.0  # no closure: 0 on the hull
     # torque weight 10 (metres, unscaled): a 2 cm cube's torques are small, so more weight, larger Q1
     assert q1_dexgraspnet(TWO_PER_FACE, _inward(TWO_PER_FACE), np.zeros(3), 0.5, 8, 100.0) > q1
+
+
+# ---------------------------------------------------------------- functionality: which samples count
+
+def test_a_robot_finger_touches_the_face_it_is_on_not_the_face_behind_a_thin_wall():
+    """Object samples set around a real hand's surface, as the two faces of a 2.5 mm wall in front of
+    it: the near face 2 mm out (normal towards the hand), the far face 4.5 mm out (normal away). Both
+    are within the 5 mm contact distance; with the target's ``object_facing`` (sides "facing") the
+    far face does not count as touched, without it (sides "both") it does."""
+    from dexfg_framework.evaluate.metrics import demonstration_touches, grasp_touches
+    from dexfg_framework.optim.target import GraspTarget
+
+    model = hand_model("allegro")
+    q = model.named_pose("open", torch.float64)
+    W = torch.eye(4, dtype=torch.float64)[None]
+    with torch.no_grad():
+        T = model.forward_kinematics(q, W)
+        x, n = (t[0] for t in model.surface_points(T))
+        # hand samples on the shapes the distance is measured to, with free space in front of them
+        # (not between two fingers)
+        sd = model.signed_distance(T, torch.stack([x, x + 0.0045 * n, x + 0.012 * n]))
+        free = (sd[0].abs() < 2e-4) & ((sd[1] - 0.0045).abs() < 2e-4) & (sd[2] > 0.011)
+        x, n = x[free][::5], n[free][::5]
+        near, far = x + 0.002 * n, x + 0.0045 * n
+    assert len(x) > 30, len(x)
+    points = torch.cat([near, far]).float()
+    normals = torch.cat([-n, n]).float()
+    is_near = np.r_[np.ones(len(x), bool), np.zeros(len(x), bool)]
+
+    def target(facing):
+        return GraspTarget(None, points, torch.ones(len(points)), {}, {}, {}, lambda p: p[..., 0],
+                           object_facing=torch.ones(len(points), dtype=torch.bool) if facing else None,
+                           object_normals=normals)
+
+    with torch.no_grad():
+        both = grasp_touches(model, T, target(False), 0.005)[0]
+        facing = grasp_touches(model, T, target(True), 0.005)[0]
+    assert both.all()
+    np.testing.assert_array_equal(facing, is_near)
+    # the demonstration's side: its map at the distance, and where it counts facing samples, only those
+    t = target(True)
+    t.object_facing[len(x):] = False
+    np.testing.assert_array_equal(demonstration_touches(t, 0.005), is_near)
+    assert demonstration_touches(target(False), 0.005).all()

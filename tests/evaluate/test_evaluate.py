@@ -208,3 +208,40 @@ def test_dexfg_eval_refuses_a_folder_that_is_not_a_dataset(tmp_path, capsys):
     assert main(["eval", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert "not a DexFG dataset" in err and "Traceback" not in err
+
+
+def test_facing_contact_leaves_the_far_face_of_the_keys_blade_out_of_the_ground_truth_and_the_regions():
+    """The key's blade is 2-3 mm thick, so the demonstrating fingers come within 5 mm of both its
+    faces: with ``contact_sides`` "facing" the evaluator's ground truth on the demonstrated key is a
+    strict subset of the "both" one (about 40 % smaller), and the synthesis regions hold only its
+    samples. (The demonstration's own instance: no shape code to fit; diffusion carries the flags
+    as it carries the labels, ``shape/correspond.py``.)"""
+    from scipy.spatial import cKDTree
+
+    from dexfg_framework.evaluate.metrics import EvalConfig, GraspEvaluator, demonstration_touches
+
+    both = GraspEvaluator("allegro", "key", EvalConfig(simulate=False))
+    facing = GraspEvaluator("allegro", "key", EvalConfig(simulate=False, contact_sides="facing"))
+    name = both.syn.demo.object.name
+    tb, tf = both.target(name), facing.target(name)
+    assert tb.object_facing is None and tf.object_facing is not None
+    torch.testing.assert_close(tb.object_points, tf.object_points)
+    db, df = demonstration_touches(tb, 0.005), demonstration_touches(tf, 0.005)
+    assert not (df & ~db).any()
+    assert 0.4 * db.sum() < df.sum() < 0.8 * db.sum()
+    touched = cKDTree(tf.object_points[df].numpy())
+    for region in tf.segment_regions.values():
+        assert touched.query(region.numpy())[0].max() < 1e-7
+    assert any(cKDTree(tb.object_points[db & ~df].numpy()).query(r.numpy())[0].min() < 1e-7
+               for r in tb.segment_regions.values())
+
+
+def test_soft_functionality_of_contact_maps_by_hand():
+    from dexfg_framework.evaluate.metrics import soft_functionality
+
+    grasp = np.array([1.0, 0.5, 0.0, 0.2])
+    demo = np.array([0.5, 0.5, 1.0, 0.0])
+    # min: 0.5 + 0.5 + 0 + 0 = 1.0; grasp sum 1.7, demo sum 2.0
+    assert soft_functionality(grasp, demo) == pytest.approx((1.0 / 1.7, 0.5))
+    assert soft_functionality(demo, demo) == pytest.approx((1.0, 1.0))
+    assert soft_functionality(np.zeros(4), demo) == (0.0, 0.0)

@@ -73,3 +73,40 @@ def test_set_distance_of_no_sets_is_empty():
     a, b = torch.zeros(2, 0, 4, 3), torch.zeros(2, 3, 5, 3)
     assert set_distance(a, b).shape == (2, 0, 3) and set_distance(b, a).shape == (2, 3, 0)
     assert set_distance(torch.zeros(0, 2, 4, 3), torch.zeros(0, 3, 5, 3)).shape == (0, 2, 3)
+
+
+def test_surface_coverage_is_each_region_samples_distance_to_its_own_segment_beyond_the_margin():
+    """Region samples set 1, 2 and 8 mm out from the index distal's surface of a real hand: with a
+    3 mm margin only the 8 mm ones count, 0.5 cm each, whatever the other segments are near."""
+    import numpy as np
+
+    from support import hand_model
+    from dexfg_framework import canonical
+    from dexfg_framework.optim.losses import _surface_coverage
+
+    model = hand_model("allegro")
+    seg = canonical.SEGMENT_INDEX["index_distal"]
+    q = model.named_pose("open", torch.float64)
+    W = torch.eye(4, dtype=torch.float64)[None]
+    T = model.forward_kinematics(q, W)
+    with torch.no_grad():
+        x, n = (t[0] for t in model.surface_points(T))
+    on = np.flatnonzero(model.surface.segment == seg)
+    links = [i for i, s in enumerate(model.link_segment) if s == seg]
+    with torch.no_grad():  # samples on the segment's shapes with free space in front of them
+        d = model.signed_distance(T, torch.stack([x[on], x[on] + 0.008 * n[on]]), per_link=True)[..., links].amin(-1)
+    good = on[((d[0].abs() < 1e-4) & ((d[1] - 0.008).abs() < 1e-4)).numpy()][:12]
+    assert len(good) == 12
+    offsets = torch.tensor([0.001, 0.002, 0.008] * 4, dtype=torch.float64)
+    reg = (x[good] + offsets[:, None] * n[good])[None, None]  # (1, 1, 12, 3): one region
+    idx = torch.as_tensor(on[:4])[None, None]  # (1, 1, 4): one pair row, the segment's samples
+    same = torch.tensor([[[True]]])
+    T = T.detach().requires_grad_(True)
+    got = _surface_coverage(model, T, idx, reg, same, margin=0.3)
+    assert got.item() == pytest.approx((0.8 - 0.3) * 4 / 12, abs=1e-3)
+    got.sum().backward()
+    assert T.grad.abs().sum() > 0
+    assert _surface_coverage(model, T, idx, reg, torch.zeros_like(same), margin=0.3).item() == 0.0
+    # all within the margin: nothing to ask
+    near = (x[good] + 0.002 * n[good])[None, None]
+    assert _surface_coverage(model, T, idx, near, same, margin=0.3).item() == pytest.approx(0.0, abs=1e-9)

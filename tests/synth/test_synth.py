@@ -129,6 +129,20 @@ def test_short_optimisation_lowers_loss_and_penetration_on_the_mug(mug_synth):
         float(start["interpenetration"] + start["hand_in_object"]) + 1e-6
 
 
+def test_the_surface_coverage_term_enters_the_total_with_its_weight(mug_synth):
+    from dexfg_framework.optim.target import make_target
+
+    q0, _ = mug_synth.initial_grasp()
+    tgt = make_target(mug_synth.maps, mug_synth.demo.object, mug_synth.finger_map)
+    W0 = mug_synth.demo.wrist.float()
+    W = W0.clone()
+    W[0, :3, 3] += 0.02  # 2 cm off the demonstrated wrist: regions out of reach
+    off = grasp_losses(mug_synth.model, q0.float(), W, tgt, q0.float(), W0, LossWeights())
+    on = grasp_losses(mug_synth.model, q0.float(), W, tgt, q0.float(), W0, LossWeights(surface_coverage=7.0))
+    assert off["surface_coverage"].item() == 0.0 and on["surface_coverage"].item() > 0.1
+    torch.testing.assert_close(on["total"] - off["total"], 7.0 * on["surface_coverage"])
+
+
 def test_refinement_removes_penetration(mug_synth):
     from dexfg_framework.sim.refine import refine_grasp
     from dexfg_framework.optim.target import make_target
@@ -320,6 +334,19 @@ def test_a_setting_added_later_keeps_the_config_hash_of_datasets_made_before_it(
     assert before.hash() == hashlib.sha256(json.dumps(old, sort_keys=True).encode()).hexdigest()[:16]
     other = replace(cfg, optim=replace(cfg.optim, weights=replace(cfg.optim.weights, coverage=7.0)))
     assert other.hash() != before.hash()
+    assert config_with(cfg, contact_sides="facing").hash() != cfg.hash()
+    # the evaluator's settings alike: evaluations cached before contact_sides existed stay valid
+    from dexfg_framework.evaluate.metrics import EVAL_HASH_NEUTRAL, EvalConfig
+
+    ev = EvalConfig().as_dict()
+    for key in EVAL_HASH_NEUTRAL:
+        del ev[key]
+    assert EvalConfig().hash() == hashlib.sha256(json.dumps(ev, sort_keys=True).encode()).hexdigest()[:16]
+    assert EvalConfig(contact_sides="facing").hash() != EvalConfig().hash()
+    from dexfg_framework.errors import DexfgError
+
+    with pytest.raises(DexfgError, match="--contact-sides .front.: give one of facing, both"):
+        config_with(contact_sides="front")
 
 
 def test_a_weight_given_on_the_command_line_is_the_one_the_dataset_records(tmp_path):
