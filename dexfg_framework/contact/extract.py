@@ -97,9 +97,10 @@ def check_sides(sides: str, where: str = "contact sides") -> str:
 class ContactMaps:
     """Everything extracted from one demonstration (object frame, metres).
 
-    Object side, (N,) per sample: distance to the hand (clamped at 0), contact value, whether the
-    hand lies in front of it (:func:`faces_hand`), in-contact flag, segment label (-1 off contact), nearest anchor index into ``anchor_names`` (-1 off
-    contact or beyond ``anchor_radius``) and its distance. Hand side, (P,) per hand sample.
+    Object side, (N,) per sample: distance to the hand (clamped at 0), contact value, in-contact
+    flag, segment label (-1 off contact), nearest anchor index into ``anchor_names`` (-1 off
+    contact or beyond ``anchor_radius``) and its distance, and whether the hand lies in front of it
+    (:func:`faces_hand`, whatever ``params.sides``). Hand side, (P,) per hand sample.
     """
 
     object_points: np.ndarray

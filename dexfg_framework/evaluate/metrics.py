@@ -125,12 +125,12 @@ def demonstration_touches(target, contact_distance: float) -> np.ndarray:
 
 
 def grasp_touches(model: HandModel, T_world_link: torch.Tensor, target, contact_distance: float) -> np.ndarray:
-    """(B, N) bool: the object samples of ``target`` the B posed hands (``T_world_link``, frame-first
-    link poses of :meth:`HandModel.forward_kinematics`) touch: within ``contact_distance`` of the
-    hand and, where the target counts only samples facing the hand, with the hand in front of them
-    (:func:`~dexfg_framework.contact.extract.faces_hand`), as :func:`demonstration_touches` counts
-    the demonstration's."""
-    x = target.object_points.to(T_world_link)[None].expand(T_world_link.shape[1], -1, -1)
+    """(B, N) bool: the object samples of ``target`` the B posed hands (``T_world_link``, the
+    (B, L, 4, 4) link poses of :meth:`HandModel.forward_kinematics`) touch: within
+    ``contact_distance`` of the hand and, where the target counts only samples facing the hand, with
+    the hand in front of them (:func:`~dexfg_framework.contact.extract.faces_hand`), as
+    :func:`demonstration_touches` counts the demonstration's."""
+    x = target.object_points.to(T_world_link)[None].expand(T_world_link.shape[0], -1, -1)
     d = model.signed_distance(T_world_link, x)
     touched = d <= contact_distance
     if target.object_facing is not None:

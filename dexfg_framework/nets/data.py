@@ -137,10 +137,9 @@ def subsample(target: GraspTarget, n: int, seed: int = 0) -> GraspTarget:
     if len(target.object_points) <= n:
         return target
     idx = torch.randperm(len(target.object_points), generator=torch.Generator().manual_seed(seed))[:n]
-    def pick(t):
-        return None if t is None else t[idx]
-    return replace(target, object_points=target.object_points[idx], object_contact=target.object_contact[idx],
-                   object_facing=pick(target.object_facing), object_normals=pick(target.object_normals), _index={})
+    per_sample = ("object_points", "object_contact", "object_facing", "object_normals")
+    return replace(target, **{k: getattr(target, k)[idx] for k in per_sample if getattr(target, k) is not None},
+                   _index={})
 
 
 @dataclass(frozen=True)

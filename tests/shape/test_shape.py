@@ -138,9 +138,15 @@ def test_correspondence_maps_the_template_onto_itself_and_diffuses_contact(tiny,
     top = pts[:, 2] > pts[:, 2].max() - 1e-4
     maps = ContactMaps(pts, nrm, np.where(top, 0.0, 0.05), top.astype(float), top, np.where(top, 0, -1),
                        np.where(top, 34, -1), np.where(top, 0.01, np.inf), np.zeros((1, 3)), np.zeros(1, int),
-                       np.zeros(1), np.zeros(1), np.zeros(1, bool), ["palm_center"], np.zeros((1, 3)))
+                       np.zeros(1), np.zeros(1), np.zeros(1, bool), ["palm_center"], np.zeros((1, 3)),
+                       object_faces_hand=~top | (pts[:, 0] > 0))  # the top's -x half: not facing
     out = diffuse_contact(maps, src, dst, corr, n_points=600, seed=2)
     assert len(out.object_points) == 600 and out.object_in_contact.any()
+    # the facing flags travel with the labels: the in-contact samples that do not face the hand are
+    # those that took them from the top's -x half
+    inside = out.object_in_contact
+    assert 0.2 < (~out.object_faces_hand[inside]).mean() < 0.8
+    assert out.object_faces_hand[~inside].all()
     on_top = out.object_points[:, 2] > out.object_points[:, 2].max() - 0.003
     assert (on_top[out.object_in_contact]).mean() > 0.9
     assert (out.object_segment[out.object_in_contact] == 0).all()
