@@ -100,7 +100,7 @@ class ContactMaps:
     Object side, (N,) per sample: distance to the hand (clamped at 0), contact value, in-contact
     flag, segment label (-1 off contact), nearest anchor index into ``anchor_names`` (-1 off
     contact or beyond ``anchor_radius``) and its distance, and whether the hand lies in front of it
-    (:func:`faces_hand`, whatever ``params.sides``). Hand side, (P,) per hand sample.
+    (:func:`faces_hand`; all True where ``params.sides`` is "both"). Hand side, (P,) per hand sample.
     """
 
     object_points: np.ndarray
@@ -119,7 +119,7 @@ class ContactMaps:
     anchor_names: list[str]
     anchors: np.ndarray
     params: ContactParams = field(default_factory=ContactParams)
-    object_faces_hand: np.ndarray | None = None  # (N,) bool; None in maps saved before it: all
+    object_faces_hand: np.ndarray | None = None  # (N,) bool; None (sides "both", maps saved before it): all
 
     def __post_init__(self):
         if self.object_faces_hand is None:
@@ -179,9 +179,11 @@ def extract_contact(obj: ObjectMesh, hand: PosedHand, params: ContactParams = Co
     P, N = obj.sample_surface(params.n_object_points, params.seed)
     d_obj = np.maximum(hand.signed_distance(P), 0.0)
     omega_o = contact_value(d_obj, params.contact_scale)
-    near = d_obj <= params.contact_distance
-    facing = faces_hand(hand.signed_distance, P, N, d_obj, params.contact_distance)
-    in_contact = near & facing if check_sides(params.sides, "ContactParams.sides") == "facing" else near
+    in_contact = d_obj <= params.contact_distance
+    facing = None  # "both": not computed (three more hand SDF queries at every extraction), all facing
+    if check_sides(params.sides, "ContactParams.sides") == "facing":
+        facing = faces_hand(hand.signed_distance, P, N, d_obj, params.contact_distance)
+        in_contact &= facing
 
     labelled = hand.segment >= 0
     seg = np.full(len(P), -1, dtype=np.int64)

@@ -131,8 +131,7 @@ class Synthesizer:
         self.demo = load_demo(self.category.demo_path(config.demo), self.registry, category=self.category)
         #: the demonstrating HandModel, its (1, Jh) joints and (1, 4, 4) palm pose (object frame)
         self.human, self.demo_q, self.demo_wrist = self.demo.by_hand()
-        sides = check_sides(config.contact_sides, "contact sides")
-        self.maps = extract_contact(self.demo.object, self.demo.hand, ContactParams(sides=sides))
+        self.maps = extract_contact(self.demo.object, self.demo.hand, ContactParams(sides=config.contact_sides))
         self.finger_contact = finger_contact_counts(self.maps)  # demo contact points per human finger
         self.finger_map = finger_assignment(self.model, self.finger_contact)
         self._corr = None
