@@ -14,7 +14,10 @@ rows are DexFG with the paper's mapping (``--free-finger-weight 1``: every finge
 default, which weighs the fingers that do not touch the object in the demonstration less; the
 ``init_*`` rows are DexFG Allegro started from the mean pose, direct joint mapping and fingertip-only
 retargeting instead of the mapping (the paper's Fig. 9 compares SR and OD of these inits; their
-convergence steps are ``scripts/render_synthesis_docs.py --ablation``). The report puts ours beside
+convergence steps are ``scripts/render_synthesis_docs.py --ablation``); the ``coverage_unrefined_*`` rows
+are DexFG's optimised grasps with the optional surface-coverage term (``COVERAGE``), unrefined: the
+functionality recall the optimisation reaches when it may keep the paper's level of penetration
+(issue 19.4; beside ``ablation_none`` and ``ablation_none_svh``, the same without the term). The report puts ours beside
 the paper's numbers in every cell the paper has, lists the cells where ours is worse, and gives the
 object masses used.
 """
@@ -30,6 +33,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+#: the optional surface-coverage term (docs/evaluation/README.md, "Coverage measured from the surface")
+COVERAGE = {"surface_coverage": 30.0, "coverage_margin": 0.1}
 #: row name -> (planner, hand, loss terms off, refine[, config_with overrides])
 ROWS: dict[str, tuple] = {
     "dexfg_allegro": ("dexfg", "allegro", (), True),
@@ -49,9 +54,14 @@ ROWS: dict[str, tuple] = {
     "init_mean_allegro": ("dexfg", "allegro", (), True, {"init": "mean"}),
     "init_direct_allegro": ("dexfg", "allegro", (), True, {"init": "direct"}),
     "init_fingertip_allegro": ("dexfg", "allegro", (), True, {"init": "fingertip"}),
+    # issue 19.4: the optimised grasps with the optional surface-coverage term, unrefined (recall at
+    # the penetration the paper's grasps keep), beside ablation_none (the same without the term)
+    "coverage_unrefined_allegro": ("dexfg", "allegro", (), False, {"weights": COVERAGE}),
+    "coverage_unrefined_svh": ("dexfg", "schunk_svh", (), False, {"weights": COVERAGE}),
+    "ablation_none_svh": ("dexfg", "schunk_svh", (), False),
 }
 #: rows that --quick leaves out unless --rows names them
-EXTRA_ROW_PREFIXES = ("ablation_", "init_")
+EXTRA_ROW_PREFIXES = ("ablation_", "init_", "coverage_")
 CATEGORIES = ["spray_bottle", "mug", "knife", "pen", "key", "camera", "phone", "flashlight", "hammer", "scissors"]
 
 #: the paper's Table V, SR per category in CATEGORIES' order, and its average
@@ -294,10 +304,11 @@ def main(argv=None) -> int:
                  f"{os.cpu_count()} CPU cores, {(time.perf_counter() - t0) / 60:.1f} min"
                  f"{' (--quick: one test instance per category)' if args.quick else ''}. Object masses: {masses}.\n\n" + "\n".join(lines) + "\n")
         labels = _row_labels(out, args.rows, summary)
-        side, worse = paper_side_by_side(summary, labels)
-        setup += ("\n" + side + "\n**Where ours is worse than the paper** (every cell above, computed from the "
-                  "tables):\n\n" + "\n".join(f"- {w}" for w in worse) + "\n\n### Object masses\n\n"
-                  + masses_table(args.categories) + "\n\n" + init_table(summary, labels))
+        if any(r in labels for r in (*PAPER_SR, *PAPER_VI)):  # rows the paper has (not only the extra rows)
+            side, worse = paper_side_by_side(summary, labels)
+            setup += ("\n" + side + "\n**Where ours is worse than the paper** (every cell above, computed from the "
+                      "tables):\n\n" + "\n".join(f"- {w}" for w in worse) + "\n")
+        setup += "\n### Object masses\n\n" + masses_table(args.categories) + "\n\n" + init_table(summary, labels)
         if args.intro:
             setup = args.intro + "\n\n" + setup
         write_report(summary, results, args.report, cfg, "DexFG paper benchmark (simulation)", setup)

@@ -49,6 +49,10 @@ def method_label(manifest: dict) -> str:
     off += sorted(zero - {w for g in off for w in LOSS_GROUPS[g]})
     if off and cfg.get("planner", "dexfg") == "dexfg":
         label += " -" + ",".join(off)
+    # the optional surface-coverage term, when on (not ``coverage``: categories turn that on for one
+    # hand, e.g. the Schunk SVH's mug and scissors, and a row's label is the same in every category)
+    if weights.get("surface_coverage"):
+        label += f" surface-coverage={weights['surface_coverage']:g}"
     if cfg.get("init", "mapping") != "mapping":
         label += f" init={cfg['init']}"
     elif cfg.get("planner", "dexfg") == "dexfg":

@@ -25,3 +25,14 @@ def test_method_label_names_the_papers_mapping_beside_the_default():
     assert _label("schunk_svh", mapping={"free_finger_weight": 1.0}) == "dexfg/schunk_svh free-finger=1"
     assert _label("schunk_svh", mapping={"a1": 1.0}) == "dexfg/schunk_svh free-finger=1"
     assert _label("schunk_svh", init="direct", mapping={}) == "dexfg/schunk_svh init=direct"
+
+
+def test_method_label_names_the_surface_coverage_term_when_it_is_on():
+    """Two rows that differ only in the optional term (off by default) get two labels."""
+    on = {"optim": {"weights": {"surface_coverage": 30.0, "coverage_margin": 0.1}}, "refine": False}
+    assert _label("allegro", **on) == "dexfg/allegro surface-coverage=30 (no refine)"
+    both = {"optim": {"weights": {"surface_coverage": 30.0, "coverage": 30.0}}, "refine": False}
+    assert _label("schunk_svh", **both) == "dexfg/schunk_svh surface-coverage=30 (no refine)"
+    # a category's own coverage weight for one hand (the SVH's mug) keeps the row's label
+    assert _label("schunk_svh", optim={"weights": {"coverage": 30.0}}) == "dexfg/schunk_svh"
+    assert _label("allegro", optim={"weights": {"surface_coverage": 0.0}}) == "dexfg/allegro"
