@@ -14,12 +14,12 @@ rows are DexFG with the paper's mapping (``--free-finger-weight 1``: every finge
 default, which weighs the fingers that do not touch the object in the demonstration less; the
 ``init_*`` rows are DexFG Allegro started from the mean pose, direct joint mapping and fingertip-only
 retargeting instead of the mapping (the paper's Fig. 9 compares SR and OD of these inits; their
-convergence steps are ``scripts/render_synthesis_docs.py --ablation``); the ``coverage_unrefined_*`` rows
-are DexFG's optimised grasps with the optional surface-coverage term (``COVERAGE``), unrefined: the
-functionality recall the optimisation reaches when it may keep the paper's level of penetration
-(issue 19.4; beside ``ablation_none`` and ``ablation_none_svh``, the same without the term). The report puts ours beside
-the paper's numbers in every cell the paper has, lists the cells where ours is worse, and gives the
-object masses used.
+convergence steps are ``scripts/render_synthesis_docs.py --ablation``); the ``coverage_unrefined_*``
+rows are DexFG's optimised grasps with the optional surface-coverage term (``COVERAGE``), unrefined:
+the functionality recall the optimisation reaches when it may keep the paper's level of penetration
+(issue 19.4; beside ``ablation_none`` and ``ablation_none_svh``, the same without the term). The
+report puts ours beside the paper's numbers in every cell the paper has, lists the cells where ours
+is worse, and gives the object masses used.
 """
 from __future__ import annotations
 
@@ -55,7 +55,7 @@ ROWS: dict[str, tuple] = {
     "init_direct_allegro": ("dexfg", "allegro", (), True, {"init": "direct"}),
     "init_fingertip_allegro": ("dexfg", "allegro", (), True, {"init": "fingertip"}),
     # issue 19.4: the optimised grasps with the optional surface-coverage term, unrefined (recall at
-    # the penetration the paper's grasps keep), beside ablation_none (the same without the term)
+    # the penetration the paper's grasps keep), beside ablation_none / ablation_none_svh (without it)
     "coverage_unrefined_allegro": ("dexfg", "allegro", (), False, {"weights": COVERAGE}),
     "coverage_unrefined_svh": ("dexfg", "schunk_svh", (), False, {"weights": COVERAGE}),
     "ablation_none_svh": ("dexfg", "schunk_svh", (), False),
