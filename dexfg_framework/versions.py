@@ -1,8 +1,11 @@
 """The versions of the packages whose APIs and numbers DexFG depends on (for reports and bug reports)."""
 from __future__ import annotations
 
+import hashlib
 import os
+from functools import lru_cache
 from importlib import metadata
+from pathlib import Path
 
 #: Distributions named in benchmark output, ``dexfg --version`` and test-run headers.
 KEY_PACKAGES = ("torch", "pytorch_kinematics", "mujoco", "manifold3d", "trimesh", "numpy", "scipy", "nlopt")
@@ -47,3 +50,15 @@ def environment_line() -> str:
 
     return (f"{versions_line()}; {cpu_line()}, {os.cpu_count()} cores; {torch.get_num_threads()} torch threads; "
             f"OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY', 'unset')}")
+
+
+@lru_cache(maxsize=1)
+def code_fingerprint() -> str:
+    """16 hex digits of a hash over this package's Python sources (path and bytes of each ``.py``
+    file): it changes with any change to the code, where the package version does not. A dataset's
+    manifest keeps the fingerprint of the code that made it, so a run resumed by other code says so."""
+    root = Path(__file__).resolve().parent
+    h = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        h.update(path.relative_to(root).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
+    return h.hexdigest()[:16]

@@ -32,6 +32,7 @@ from pathlib import Path
 
 from dexfg_framework.atomic import atomic_write
 from dexfg_framework.errors import DexfgError
+from dexfg_framework.versions import code_fingerprint
 
 MANIFEST = "manifest.json"
 LOCK_FILE = "writer.lock"
@@ -327,11 +328,17 @@ class GraspDataset:
                          on_problem: Callable[[LineProblem], None] = _warn) -> GraspDataset:
         """Open ``folder`` for writing: new, or the same run resumed (the manifest must match).
 
+        The manifest keeps the fingerprint of the code that made it (``code``,
+        :func:`~dexfg_framework.versions.code_fingerprint`); a run resumed by other code is allowed
+        (the settings match), said on stderr and listed in ``code_resumed``, since the records
+        already there stay as the earlier code made them.
+
         ``lock``: the folder's :class:`WriterLock`, already held (taken here when None).
         """
         folder = Path(folder)
         lock = lock if lock is not None and lock.held else WriterLock(folder).acquire()
         path = folder / MANIFEST
+        code = code_fingerprint()
         if path.is_file():
             old = read_manifest(folder)
             for key in ("hand", "hand_spec_hash", "category", "config_hash"):
@@ -339,10 +346,19 @@ class GraspDataset:
                     raise DexfgError(f"{path}: {key} is {old.get(key)!r}, this run has {manifest.get(key)!r}; "
                                      "use another --out folder (or the same settings to resume)")
             more = [n for n in manifest.get("instances", []) if n not in old.get("instances", [])]
+            changed = bool(more)
             if more:  # the same run on more instances (a longer list, a category with more extra instances)
                 old = {**old, "instances": list(old.get("instances", [])) + more}
+            if old.get("code") != code and code not in old.get("code_resumed", []):
+                print(f"dexfg: {path}: resuming a dataset made by other DexFG code (its code "
+                      f"{old.get('code') or 'not recorded'}, this code {code}); the records already there "
+                      "stay as that code made them", file=sys.stderr)
+                old = {**old, "code_resumed": list(old.get("code_resumed", [])) + [code]}
+                changed = True
+            if changed:
                 atomic_write(path, json.dumps(old, indent=2, sort_keys=True))
             return cls(folder, old, lock, on_problem)
+        manifest = {**manifest, "code": code}
         if any(p.name != LOCK_FILE for p in folder.iterdir()):
             raise DexfgError(f"{folder} exists and is not a DexFG dataset (no {MANIFEST}); choose an empty folder")
         (folder / "shards").mkdir(exist_ok=True)
@@ -456,6 +472,7 @@ class GraspDataset:
                 "instances": sorted({r["instance"] for r in recs}),
                 "planned_instances": self.manifest.get("instances"),
                 "framework_version": self.manifest.get("framework_version"),
+                "code": self.manifest.get("code"), "code_resumed": self.manifest.get("code_resumed", []),
                 "hand_spec_hash": self.manifest.get("hand_spec_hash"),
                 "refined": len(refined),
                 "mean_seconds": round(sum(times) / len(times), 2) if times else None,

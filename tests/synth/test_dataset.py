@@ -239,3 +239,28 @@ def test_a_resumed_run_on_more_instances_lists_them_in_the_manifest(made, tmp_pa
     with GraspDataset.create_or_resume(ds_dir, {**manifest, "instances": before[:1]}, {}):  # fewer: kept
         pass
     assert read_manifest(ds_dir)["instances"] == before + ["mug_020"]
+
+
+def test_a_run_resumed_by_other_code_says_so_and_the_manifest_lists_it(made, tmp_path, capsys):
+    """The manifest keeps the code that made the dataset; resuming with other code (the settings
+    the same) goes on, says so once on stderr and lists the new code in ``code_resumed``."""
+    from dexfg_framework.versions import code_fingerprint
+
+    ds_dir = tmp_path / "code"
+    shutil.copytree(made, ds_dir)
+    manifest = read_manifest(ds_dir)
+    assert manifest["code"] == code_fingerprint() and len(manifest["code"]) == 16
+    with GraspDataset.create_or_resume(ds_dir, manifest, {}):  # the same code: nothing said or written
+        pass
+    assert "other DexFG code" not in capsys.readouterr().err and read_manifest(ds_dir) == manifest
+    (ds_dir / "manifest.json").write_text(json.dumps({**manifest, "code": "0123456789abcdef"}))
+    with GraspDataset.create_or_resume(ds_dir, manifest, {}) as ds:
+        assert ds.manifest["code_resumed"] == [code_fingerprint()]
+    err = capsys.readouterr().err
+    assert "other DexFG code" in err and "0123456789abcdef" in err and str(ds_dir) in err
+    after = read_manifest(ds_dir)
+    assert after["code"] == "0123456789abcdef" and after["code_resumed"] == [code_fingerprint()]
+    with GraspDataset.create_or_resume(ds_dir, manifest, {}):  # said once per code
+        pass
+    assert "other DexFG code" not in capsys.readouterr().err and read_manifest(ds_dir) == after
+    assert GraspDataset.open(ds_dir).summary()["code_resumed"] == [code_fingerprint()]
