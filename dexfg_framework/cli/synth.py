@@ -163,7 +163,10 @@ def cmd_show(args) -> int:
         print(f"{s['folder']}: {s['records']} grasps, hand {s['hand']}, category {s['category']}")
         print(f"  instances: {', '.join(s['instances'])}")
         print(f"  refined in MuJoCo: {s['refined']}; mean {s['mean_seconds']} s per object; "
-              f"DexFG {s['framework_version']}, hand spec {str(s['hand_spec_hash'])[:12]}")
+              f"DexFG {s['framework_version']}, hand spec {str(s['hand_spec_hash'])[:12]}, "
+              f"code {s['code'] or 'not recorded'}")
+        if s["code_resumed"]:  # records from more than one version of the code
+            print(f"  resumed by other code: {', '.join(s['code_resumed'])}")
     return damaged_exit([ds])
 
 

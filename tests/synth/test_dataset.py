@@ -264,3 +264,6 @@ def test_a_run_resumed_by_other_code_says_so_and_the_manifest_lists_it(made, tmp
         pass
     assert "other DexFG code" not in capsys.readouterr().err and read_manifest(ds_dir) == after
     assert GraspDataset.open(ds_dir).summary()["code_resumed"] == [code_fingerprint()]
+    shown = run_dexfg(["dataset", "show", str(ds_dir)])
+    assert shown.returncode == 0 and f"resumed by other code: {code_fingerprint()}" in shown.stdout
+    assert "code 0123456789abcdef" in shown.stdout
