@@ -8,10 +8,10 @@ import sys
 def build_parser() -> argparse.ArgumentParser:
     from dexfg_framework import __version__
     from dexfg_framework.cli import categories, contact, evaluate, hands, nets, scan, shape, synth
-    from dexfg_framework.versions import versions_line
+    from dexfg_framework.versions import code_fingerprint, versions_line
 
     parser = argparse.ArgumentParser(prog="dexfg", description="DexFG: functional dexterous grasp synthesis")
-    parser.add_argument("--version", action="version", version=f"dexfg {__version__} ({versions_line()})")
+    parser.add_argument("--version", action="version", version=f"dexfg {__version__}, code {code_fingerprint()} ({versions_line()})")
     sub = parser.add_subparsers(dest="command", required=True)
     hands.add_parser(sub)
     categories.add_parser(sub)

@@ -167,6 +167,7 @@ def cmd_show(args) -> int:
               f"code {s['code'] or 'not recorded'}")
         if s["code_resumed"]:  # records from more than one version of the code
             print(f"  resumed by other code: {', '.join(s['code_resumed'])}")
+            print("  records by code: " + ", ".join(f"{c} {n}" for c, n in s["records_by_code"].items()))
     return damaged_exit([ds])
 
 

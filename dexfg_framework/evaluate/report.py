@@ -24,8 +24,11 @@ from dexfg_framework.retarget.mapping import MappingConfig
 from dexfg_framework.sim.refine import RefineConfig
 from dexfg_framework.synth.dataset import EVAL_LOCK_FILE, GraspDataset, WriterLock
 from dexfg_framework.synth.pipeline import LOSS_GROUPS
+from dexfg_framework.versions import code_fingerprint
 
 EVAL_FILE = "evaluation.jsonl"
+#: How a result whose code fingerprint was not kept (made before results kept it) is counted.
+NOT_RECORDED = "not recorded"
 #: JSON fields of the summary and the metrics they average.
 SUMMARY_METRICS = ["success_rate", "eps_quality", "eps_graspit_l1", "eps_graspit_linf", "q1_dexgraspnet",
                    "object_displacement", "hand_rotation_distance",
@@ -106,16 +109,16 @@ def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | No
             ds = item if isinstance(item, GraspDataset) else GraspDataset.open(item)
             locks.append(WriterLock(ds.folder, EVAL_LOCK_FILE).acquire())
             cached = stored_results(ds.folder / EVAL_FILE, h)
-            sets.append((ds.folder, method_label(ds.manifest), list(ds.records()), cached))
+            sets.append((ds, method_label(ds.manifest), list(ds.records()), cached))
         todo = []
-        for k, (folder, _, records, cached) in enumerate(sets):
+        for k, (ds, _, records, cached) in enumerate(sets):
             for r in records:
                 if r["key"] not in cached:
-                    todo.append(dict(r, _dataset=k, _folder=str(folder)))
+                    todo.append(dict(r, _dataset=k, _folder=str(ds.folder)))
         files = []
-        for folder, *_ in sets:
-            f = (folder / EVAL_FILE).open("ab")
-            if f.tell() and (folder / EVAL_FILE).read_bytes()[-1:] != b"\n":
+        for ds, *_ in sets:
+            f = (ds.folder / EVAL_FILE).open("ab")
+            if f.tell() and (ds.folder / EVAL_FILE).read_bytes()[-1:] != b"\n":
                 f.write(b"\n")  # close a line cut by a kill, so the next result starts on its own line
             files.append(f)
         try:
@@ -123,6 +126,7 @@ def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | No
                 k = res.pop("_dataset")
                 res.pop("_folder", None)
                 res["eval_config_hash"] = h
+                res["eval_code"] = code_fingerprint()
                 f = files[k]
                 f.write((json.dumps(res, sort_keys=True) + "\n").encode())
                 f.flush()
@@ -140,10 +144,11 @@ def evaluate_datasets(folders, cfg: EvalConfig = EvalConfig(), workers: int | No
         for lock in locks:
             lock.release()
     out = []
-    for _, label, records, cached in sets:
+    for ds, label, records, cached in sets:
         for r in records:
             res = dict(cached[r["key"]])
             res["method"] = label
+            res["made_by_code"] = ds.made_by(r)
             out.append(res)
     return out
 
@@ -183,9 +188,42 @@ def summarise(results: list[dict]) -> dict:
         entry = block(rm)
         entry["categories"] = {c: block([r for r in rm if r["category"] == c]) for c in categories
                                if any(r["category"] == c for r in rm)}
+        entry["code"] = {"made": _count_codes(r.get("made_by_code") for r in rm),
+                         "evaluated": _count_codes(r.get("eval_code") for r in rm)}
         summary["methods"][m] = entry
     summary["categories"] = {c: block([r for r in results if r["category"] == c]) for c in categories}
     return summary
+
+
+def _count_codes(codes) -> dict[str, int]:
+    """code fingerprint -> how many results it made or evaluated (None counted as "not recorded")."""
+    out: dict[str, int] = {}
+    for c in codes:
+        out[c or NOT_RECORDED] = out.get(c or NOT_RECORDED, 0) + 1
+    return dict(sorted(out.items()))
+
+
+def code_table(summary: dict) -> str:
+    """Which code made each row's grasps and which evaluated them (Markdown), with a warning
+    naming the rows made or evaluated by more than one version of the code."""
+    methods = summary["methods"]
+
+    def cell(codes: dict[str, int]) -> str:
+        return ", ".join(f"`{c}` {n}" if len(codes) > 1 else f"`{c}`" for c, n in codes.items())
+
+    mixed = [m for m, e in methods.items() if "code" in e
+             and (len(e["code"]["made"]) > 1 or len(e["code"]["evaluated"]) > 1)]
+    lines = ["### The code behind each row", "",
+             "Fingerprints of the package's sources (`dexfg --version`'s `code`): the code that made the "
+             "grasps and the code that evaluated them (with counts where a row has more than one).", ""]
+    if mixed:
+        lines += [f"**Mixed code**: {', '.join(mixed)} hold grasps made or evaluated by more than one version "
+                  "of the code, so their figures may not reproduce with any one version.", ""]
+    lines += ["| method | made by | evaluated by |", "|---|---|---|"]
+    for m, e in methods.items():
+        if "code" in e:
+            lines.append(f"| {m} | {cell(e['code']['made'])} | {cell(e['code']['evaluated'])} |")
+    return "\n".join(lines) + "\n"
 
 
 def _fmt(v, digits=3) -> str:
@@ -218,6 +256,7 @@ def markdown_tables(summary: dict) -> str:
     failures = failure_table(summary)
     if failures:
         lines += ["", failures]
+    lines += ["", code_table(summary)]
     return "\n".join(lines) + "\n"
 
 

@@ -331,7 +331,7 @@ class GraspDataset:
         The manifest keeps the fingerprint of the code that made it (``code``,
         :func:`~dexfg_framework.versions.code_fingerprint`); a run resumed by other code is allowed
         (the settings match), said on stderr and listed in ``code_resumed``, since the records
-        already there stay as the earlier code made them.
+        already there stay as the earlier code made them; each record keeps its own ``code``.
 
         ``lock``: the folder's :class:`WriterLock`, already held (taken here when None).
         """
@@ -437,6 +437,7 @@ class GraspDataset:
         problem = record_problem(record, self.manifest)
         if problem:
             raise DexfgError(f"{self.folder}: record {record.get('key')!r} is invalid: {problem}")
+        record = {**record, "code": code_fingerprint()}  # each record names the code that made it
         key = record["key"]
         if key in self._keys:
             raise DexfgError(f"{self.folder}: record {key!r} is already in the dataset")
@@ -462,8 +463,19 @@ class GraspDataset:
                 else:
                     yield ln.record
 
+    def made_by(self, record: dict) -> str | None:
+        """The fingerprint of the code that made ``record``: its own ``code``, else (a record written
+        before records kept it) the manifest's when no other code resumed the run, else None."""
+        if record.get("code"):
+            return str(record["code"])
+        return None if self.manifest.get("code_resumed") else self.manifest.get("code")
+
     def summary(self) -> dict:
         recs = list(self.records())
+        made: dict[str, int] = {}
+        for r in recs:
+            code = self.made_by(r) or "not recorded"
+            made[code] = made.get(code, 0) + 1
         refined = [r for r in recs if r.get("refined")]
         times = [r["timing"]["total"] for r in recs if isinstance(r.get("timing"), dict) and "total" in r["timing"]]
         return {"folder": str(self.folder), "hand": self.manifest.get("hand"),
@@ -473,6 +485,7 @@ class GraspDataset:
                 "planned_instances": self.manifest.get("instances"),
                 "framework_version": self.manifest.get("framework_version"),
                 "code": self.manifest.get("code"), "code_resumed": self.manifest.get("code_resumed", []),
+                "records_by_code": dict(sorted(made.items())),
                 "hand_spec_hash": self.manifest.get("hand_spec_hash"),
                 "refined": len(refined),
                 "mean_seconds": round(sum(times) / len(times), 2) if times else None,

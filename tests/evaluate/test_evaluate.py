@@ -193,6 +193,16 @@ def test_dexfg_eval_cli_json_and_report(tmp_path, capsys):
     assert (report.parent / "success_by_category.png").is_file()
     lines = (out / "evaluation.jsonl").read_text().splitlines()
     assert len(lines) == 2
+    # each grasp and each result names the code that made it, and the report says which
+    from dexfg_framework.versions import code_fingerprint
+
+    code = code_fingerprint()
+    assert all(json.loads(line)["eval_code"] == code for line in lines)
+    records = [json.loads(line) for f in sorted((out / "shards").glob("shard-*.jsonl"))
+               for line in f.read_text().splitlines()]
+    assert len(records) == 2 and all(r["code"] == code for r in records)
+    text = report.read_text()
+    assert f"| dexfg/parallel_gripper | `{code}` | `{code}` |" in text and "Mixed code" not in text
     # evaluated again: every result comes from the cache, nothing is added
     assert main(["eval", str(out), "--json", "--workers", "1"]) == 0
     assert json.loads(capsys.readouterr().out) == {k: v for k, v in s.items()}

@@ -267,3 +267,9 @@ def test_a_run_resumed_by_other_code_says_so_and_the_manifest_lists_it(made, tmp
     shown = run_dexfg(["dataset", "show", str(ds_dir)])
     assert shown.returncode == 0 and f"resumed by other code: {code_fingerprint()}" in shown.stdout
     assert "code 0123456789abcdef" in shown.stdout
+    # each record names its code; the records written before records kept it count as unknown once
+    # other code has resumed the run (they could be either's)
+    records = list(GraspDataset.open(ds_dir).records())
+    assert all(r["code"] == code_fingerprint() for r in records)
+    assert GraspDataset.open(ds_dir).summary()["records_by_code"] == {code_fingerprint(): len(records)}
+    assert f"records by code: {code_fingerprint()} {len(records)}" in shown.stdout
