@@ -90,6 +90,15 @@ PAPER_VI = {
     "ablation_no_LIP": [None, None, 0.57, 0.70, 3.90, 14.6, 0.52, 1.10],
 }
 
+#: the paper's functional contact consistency table (tab:anchor_points_alignment): the synthesis's
+#: grasps before refinement, with knuckle-level contact and anchor points (KLC+APL), precision and
+#: recall per category (its hand is not stated)
+PAPER_CONTACT = {"spray_bottle": (0.752, 0.853), "mug": (0.689, 0.765), "knife": (0.793, 0.822),
+                 "pen": (0.764, 0.874), "key": (0.781, 0.929)}
+#: our rows of synthesised grasps set beside it: unrefined first, then the refined defaults
+CONTACT_ROWS = ["ablation_none", "coverage_unrefined_allegro", "ablation_none_svh", "coverage_unrefined_svh",
+                "dexfg_allegro", "dexfg_svh"]
+
 
 def _row_labels(out: Path, rows: list[str], summary: dict) -> dict[str, str]:
     """Row name -> the method label the evaluation gives its datasets (read from a manifest)."""
@@ -142,6 +151,39 @@ def paper_side_by_side(summary: dict, labels: dict[str, str]) -> tuple[str, list
             "category, Table VI's metrics and its loss ablation; the paper's DexFG row in Table VI is its DexFG-Net "
             "and its ablation uses the variational sampler, ours the optimisation without refinement).\n\n"
             + "\n".join(sr) + "\n\n" + "\n".join(vi) + "\n")
+    return text, worse
+
+
+def contact_consistency_table(summary: dict, labels: dict[str, str]) -> tuple[str, list[str]]:
+    """Our synthesised grasps' precision / recall on the paper's five categories beside its contact
+    consistency table (the synthesis before refinement), with the mean over the five; and the cells
+    where ours is below it. "" when no row of CONTACT_ROWS was run."""
+    rows = [r for r in CONTACT_ROWS if r in labels]
+    cats = [c for c in PAPER_CONTACT if c in summary["categories"]]
+    if not rows or not cats:
+        return "", []
+    worse: list[str] = []
+    lines = ["| row (precision / recall, ours; the paper's below) | " + " | ".join(cats) + " | mean of these |",
+             "|---|" + "---|" * (len(cats) + 1)]
+    paper_mean = [sum(PAPER_CONTACT[c][k] for c in cats) / len(cats) for k in (0, 1)]
+    lines.append("| the paper, KLC+APL (before refinement) | " + " | ".join(
+        f"{PAPER_CONTACT[c][0]:.3f} / {PAPER_CONTACT[c][1]:.3f}" for c in cats)
+        + f" | {paper_mean[0]:.3f} / {paper_mean[1]:.3f} |")
+    for row in rows:
+        e = summary["methods"][labels[row]]["categories"]
+        pr = [(e.get(c, {}).get("precision"), e.get(c, {}).get("recall")) for c in cats]
+        got = [v for v in pr if v[0] is not None and v[1] is not None]
+        mean = [sum(v[k] for v in got) / len(got) for k in (0, 1)] if len(got) == len(cats) else None
+        lines.append(f"| {row} | " + " | ".join("-" if v[0] is None else f"{v[0]:.3f} / {v[1]:.3f}" for v in pr)
+                     + (f" | **{mean[0]:.3f} / {mean[1]:.3f}** |" if mean else " | - |"))
+        for c, (p, r) in zip(cats, pr):
+            for name, ours, paper in (("precision", p, PAPER_CONTACT[c][0]), ("recall", r, PAPER_CONTACT[c][1])):
+                if ours is not None and ours < paper:
+                    worse.append(f"{row} {name} {c} (contact table): {ours:.3f} < {paper:g}")
+    text = ("### Functionality of the synthesis beside the paper's contact consistency table\n\n"
+            "The paper measures its synthesis's grasps before refinement on five categories (KLC+APL, its hand "
+            "not stated); ours on the same categories' test instances, per grasp as the evaluator averages, "
+            "unrefined rows first, then the refined defaults.\n\n" + "\n".join(lines) + "\n")
     return text, worse
 
 
@@ -304,8 +346,11 @@ def main(argv=None) -> int:
                  f"{os.cpu_count()} CPU cores, {(time.perf_counter() - t0) / 60:.1f} min"
                  f"{' (--quick: one test instance per category)' if args.quick else ''}. Object masses: {masses}.\n\n" + "\n".join(lines) + "\n")
         labels = _row_labels(out, args.rows, summary)
-        if any(r in labels for r in (*PAPER_SR, *PAPER_VI)):  # rows the paper has (not only the extra rows)
-            side, worse = paper_side_by_side(summary, labels)
+        side, worse = (paper_side_by_side(summary, labels)  # rows the paper has (not only the extra rows)
+                       if any(r in labels for r in (*PAPER_SR, *PAPER_VI)) else ("", []))
+        contact, worse_contact = contact_consistency_table(summary, labels)
+        side, worse = side + ("\n" + contact if contact else ""), worse + worse_contact
+        if side:
             setup += ("\n" + side + "\n**Where ours is worse than the paper** (every cell above, computed from the "
                       "tables):\n\n" + "\n".join(f"- {w}" for w in worse) + "\n")
         setup += "\n### Object masses\n\n" + masses_table(args.categories) + "\n\n" + init_table(summary, labels)

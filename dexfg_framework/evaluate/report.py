@@ -56,6 +56,8 @@ def method_label(manifest: dict) -> str:
     # hand, e.g. the Schunk SVH's mug and scissors, and a row's label is the same in every category)
     if weights.get("surface_coverage"):
         label += f" surface-coverage={weights['surface_coverage']:g}"
+    if weights.get("spill"):
+        label += f" spill={weights['spill']:g}"
     if cfg.get("init", "mapping") != "mapping":
         label += f" init={cfg['init']}"
     elif cfg.get("planner", "dexfg") == "dexfg":

@@ -23,6 +23,10 @@
   distance), so a segment is pulled until its region lies within m of it and no deeper, and the
   penetration terms keep it on the surface (``coverage`` measures to the segment's surface samples
   and pulls as long as the mean falls, into the object).
+  Optional (``spill``, off by default, issue 19.4): the demonstrated regions' complement kept
+  clear: mean_o [o outside the demonstration's contact] * relu(s - SDF_hand(o)), s
+  (``spill_distance``, cm) the contact distance, so the object samples the demonstration did not
+  touch are not touched either (functionality precision).
 * L_A, anchors: sum_i [dis(A^i, O^{A^i}) > d2] * dis(A^i, O^{A^i}).
 * L_G, gesture: lambda3 |q - q^|_1 + lambda4 |t - t^|_1 + lambda5 D(R, R^) (quaternion distance).
 * L_IP, interpenetration: lambda6 * sum relu(-SDF_hand(object samples)); also (an addition,
@@ -62,6 +66,8 @@ class LossWeights:
     coverage: float = 0.0  # each region sample to its segment (mean, cm): the region covered, not just touched
     surface_coverage: float = 0.0  # each region sample's distance to its segment beyond coverage_margin (mean)
     coverage_margin: float = 0.3  # cm: surface_coverage asks no closer than this
+    spill: float = 0.0  # hand within spill_distance of object samples the demonstration did not touch (mean)
+    spill_distance: float = 0.5  # cm: the contact distance of functionality precision and recall
     lambda2: float = 2.0  # non-pair repulsion
     d1: float = 2.5  # cm, repulsion truncation
     demo_floor: float = 1.0  # 1: truncate each pair at min(d1, the demonstration's own distance); 0: at d1
@@ -125,6 +131,7 @@ def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target:
     omega_o = contact_value(d_obj)
     out["object_map"] = ((omega_o - t["contact"]).abs() * mask).sum(1) / mask.sum(1) if w.object_map else zero
     out["interpenetration"] = (torch.relu(-d_obj) * mask).sum(1) * CM if w.lambda6 else zero
+    out["spill"] = _spill(d_obj, t["contact"], mask, w.spill_distance) if w.spill else zero
 
     # hand side: the object's SDF at the hand samples
     d_hand = batch.sdf(pts, t["rows"])  # (B, P) metres
@@ -170,11 +177,25 @@ def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target:
 
     out["total"] = (w.object_map * out["object_map"] + w.hand_map * out["hand_map"]
                     + w.lambda1 * out["attraction"] - w.lambda2 * out["repulsion"] + w.coverage * out["coverage"]
-                    + w.surface_coverage * out["surface_coverage"] + w.anchor * out["anchor"]
+                    + w.surface_coverage * out["surface_coverage"] + w.spill * out["spill"]
+                    + w.anchor * out["anchor"]
                     + w.lambda3 * out["gesture_joints"] + w.lambda4 * out["gesture_translation"]
                     + w.lambda5 * out["gesture_rotation"] + w.lambda6 * out["interpenetration"]
                     + w.hand_in_object * out["hand_in_object"] + w.lambda7 * out["self_penetration"])
     return out
+
+
+def _spill(d_obj: torch.Tensor, contact: torch.Tensor, mask: torch.Tensor, distance: float) -> torch.Tensor:
+    """(B,) the mean over the object samples of how far (cm) the hand comes within ``distance``
+    (cm) of each sample the demonstration did not touch (its contact map below the map's value at
+    ``distance``, as :func:`~dexfg_framework.evaluate.metrics.demonstration_touches` counts).
+
+    d_obj: (B, N) the hand's signed distance at the object samples, metres; contact: (B, N) the
+    demonstration's diffused contact map; mask: (B, N) 1 for real samples, 0 for padding.
+    """
+    outside = contact < contact_value(torch.tensor(distance / CM, dtype=d_obj.dtype)) - 1e-6
+    near = torch.relu(distance - d_obj * CM)  # deeper inside the hand counts more, without a cap
+    return (near * outside * mask).sum(1) / mask.sum(1)
 
 
 def _surface_coverage(model: HandModel, T: torch.Tensor, idx: torch.Tensor, reg: torch.Tensor, same: torch.Tensor,

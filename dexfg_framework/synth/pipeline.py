@@ -84,7 +84,8 @@ class SynthConfig:
 #: Settings added after datasets were made with this config, and the value that behaves as before.
 HASH_NEUTRAL: dict[tuple[str, ...], object] = {
     ("optim", "weights", "coverage"): 0.0, ("optim", "weights", "surface_coverage"): 0.0,
-    ("optim", "weights", "coverage_margin"): 0.3, ("refinement", "close_deg"): 0.0,
+    ("optim", "weights", "coverage_margin"): 0.3, ("optim", "weights", "spill"): 0.0,
+    ("optim", "weights", "spill_distance"): 0.5, ("refinement", "close_deg"): 0.0,
     ("refinement", "close_prismatic"): 0.01, ("refinement", "close_contact_steps"): 300,
     ("mapping", "free_finger_weight"): 1.0, ("demo",): None, ("contact_sides",): "both"}
 
