@@ -24,7 +24,7 @@
   penetration terms keep it on the surface (``coverage`` measures to the segment's surface samples
   and pulls as long as the mean falls, into the object).
   Optional (``spill``, off by default, issue 19.4): the demonstrated regions' complement kept
-  clear: mean_o [o outside the demonstration's contact] * relu(s - SDF_hand(o)), s
+  clear: sum_o [o outside the demonstration's contact] * relu(s - SDF_hand(o)), s
   (``spill_distance``, cm) the contact distance, so the object samples the demonstration did not
   touch are not touched either (functionality precision).
 * L_A, anchors: sum_i [dis(A^i, O^{A^i}) > d2] * dis(A^i, O^{A^i}).
@@ -66,7 +66,7 @@ class LossWeights:
     coverage: float = 0.0  # each region sample to its segment (mean, cm): the region covered, not just touched
     surface_coverage: float = 0.0  # each region sample's distance to its segment beyond coverage_margin (mean)
     coverage_margin: float = 0.3  # cm: surface_coverage asks no closer than this
-    spill: float = 0.0  # hand within spill_distance of object samples the demonstration did not touch (mean)
+    spill: float = 0.0  # hand within spill_distance of object samples the demonstration did not touch (sum, cm)
     spill_distance: float = 0.5  # cm: the contact distance of functionality precision and recall
     lambda2: float = 2.0  # non-pair repulsion
     d1: float = 2.5  # cm, repulsion truncation
@@ -186,7 +186,7 @@ def grasp_losses(model: HandModel, q: torch.Tensor, wrist: torch.Tensor, target:
 
 
 def _spill(d_obj: torch.Tensor, contact: torch.Tensor, mask: torch.Tensor, distance: float) -> torch.Tensor:
-    """(B,) the mean over the object samples of how far (cm) the hand comes within ``distance``
+    """(B,) the sum over the object samples of how far (cm) the hand comes within ``distance``
     (cm) of each sample the demonstration did not touch (its contact map below the map's value at
     ``distance``, as :func:`~dexfg_framework.evaluate.metrics.demonstration_touches` counts).
 
@@ -195,7 +195,7 @@ def _spill(d_obj: torch.Tensor, contact: torch.Tensor, mask: torch.Tensor, dista
     """
     outside = contact < contact_value(torch.tensor(distance / CM, dtype=d_obj.dtype)) - 1e-6
     near = torch.relu(distance - d_obj * CM)  # deeper inside the hand counts more, without a cap
-    return (near * outside * mask).sum(1) / mask.sum(1)
+    return (near * outside * mask).sum(1)  # a sum, as the interpenetration term's
 
 
 def _surface_coverage(model: HandModel, T: torch.Tensor, idx: torch.Tensor, reg: torch.Tensor, same: torch.Tensor,

@@ -114,8 +114,8 @@ def test_surface_coverage_is_each_region_samples_distance_to_its_own_segment_bey
 
 def test_spill_counts_the_hand_near_samples_the_demonstration_did_not_touch():
     """Four object samples: two the demonstration touched (map at or above its 5 mm value), two it
-    did not; the hand 1 mm and 7 mm from the untouched ones. Only the 1 mm one counts, 0.4 cm, over
-    the four real samples; a padded sample counts nothing."""
+    did not; the hand 1 mm and 7 mm from the untouched ones. Only the 1 mm one counts, 0.4 cm; a
+    padded sample counts nothing."""
     from dexfg_framework.contact.extract import contact_value
     from dexfg_framework.optim.losses import _spill
 
@@ -124,6 +124,6 @@ def test_spill_counts_the_hand_near_samples_the_demonstration_did_not_touch():
     d_obj = torch.tensor([[0.0, 0.001, 0.001, 0.007, -0.002]], dtype=torch.float64, requires_grad=True)
     mask = torch.tensor([[1.0, 1, 1, 1, 0]], dtype=torch.float64)
     got = _spill(d_obj, contact, mask, distance=0.5)
-    assert got.item() == pytest.approx(0.4 / 4)
+    assert got.item() == pytest.approx(0.4)
     got.sum().backward()
-    assert d_obj.grad.tolist() == [[0.0, 0.0, -100.0 / 4, 0.0, 0.0]]  # only the near untouched sample pulls
+    assert d_obj.grad.tolist() == [[0.0, 0.0, -100.0, 0.0, 0.0]]  # only the near untouched sample pulls
