@@ -35,6 +35,9 @@ sys.path.insert(0, str(ROOT))
 
 #: the optional surface-coverage term (docs/evaluation/README.md, "Coverage measured from the surface")
 COVERAGE = {"surface_coverage": 30.0, "coverage_margin": 0.1}
+#: surface coverage with the optional spill term (the hand kept off the samples the demonstration did
+#: not touch): chosen on the quick objects (docs/evaluation/README.md, "Precision: the spill term")
+SPILL = {"surface_coverage": 60.0, "coverage_margin": 0.1, "spill": 2.0}
 #: row name -> (planner, hand, loss terms off, refine[, config_with overrides])
 ROWS: dict[str, tuple] = {
     "dexfg_allegro": ("dexfg", "allegro", (), True),
@@ -59,9 +62,13 @@ ROWS: dict[str, tuple] = {
     "coverage_unrefined_allegro": ("dexfg", "allegro", (), False, {"weights": COVERAGE}),
     "coverage_unrefined_svh": ("dexfg", "schunk_svh", (), False, {"weights": COVERAGE}),
     "ablation_none_svh": ("dexfg", "schunk_svh", (), False),
+    # issue 19.4: precision with recall, unrefined (both hands) and refined
+    "spill_unrefined_allegro": ("dexfg", "allegro", (), False, {"weights": SPILL}),
+    "spill_unrefined_svh": ("dexfg", "schunk_svh", (), False, {"weights": SPILL}),
+    "spill_allegro": ("dexfg", "allegro", (), True, {"weights": SPILL}),
 }
 #: rows that --quick leaves out unless --rows names them
-EXTRA_ROW_PREFIXES = ("ablation_", "init_", "coverage_")
+EXTRA_ROW_PREFIXES = ("ablation_", "init_", "coverage_", "spill_")
 CATEGORIES = ["spray_bottle", "mug", "knife", "pen", "key", "camera", "phone", "flashlight", "hammer", "scissors"]
 
 #: the paper's Table V, SR per category in CATEGORIES' order, and its average
@@ -96,8 +103,8 @@ PAPER_VI = {
 PAPER_CONTACT = {"spray_bottle": (0.752, 0.853), "mug": (0.689, 0.765), "knife": (0.793, 0.822),
                  "pen": (0.764, 0.874), "key": (0.781, 0.929)}
 #: our rows of synthesised grasps set beside it: unrefined first, then the refined defaults
-CONTACT_ROWS = ["ablation_none", "coverage_unrefined_allegro", "ablation_none_svh", "coverage_unrefined_svh",
-                "dexfg_allegro", "dexfg_svh"]
+CONTACT_ROWS = ["ablation_none", "coverage_unrefined_allegro", "spill_unrefined_allegro", "ablation_none_svh",
+                "coverage_unrefined_svh", "spill_unrefined_svh", "dexfg_allegro", "dexfg_svh", "spill_allegro"]
 
 
 def _row_labels(out: Path, rows: list[str], summary: dict) -> dict[str, str]:

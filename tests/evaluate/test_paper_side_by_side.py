@@ -55,3 +55,18 @@ def test_the_init_table_has_a_row_per_init_the_run_made(bench):
     assert "| mapping (the paper's) | 0.70 | 0.90 | **0.800** | 0.50 |" in text
     assert "| direct joint mapping | 0.80 | 0.30 | **0.550** | - |" in text
     assert bench.init_table(summary, {"dexfg_allegro": "dexfg/allegro"}) == ""
+
+
+def test_the_contact_consistency_table_sets_each_row_beside_the_papers_synthesis(bench):
+    """Per category precision / recall beside the paper's KLC+APL figures, the mean over the
+    categories the run has, and the cells below the paper listed; nothing without such a row."""
+    cats = {"mug": {"precision": 0.70, "recall": 0.70}, "pen": {"precision": 0.70, "recall": 0.90}}
+    summary = {"categories": {"mug": {}, "pen": {}},
+               "methods": {"dexfg/allegro (no refine)": {"categories": cats}}}
+    text, worse = bench.contact_consistency_table(summary, {"ablation_none": "dexfg/allegro (no refine)"})
+    # the paper: mug 0.689 / 0.765, pen 0.764 / 0.874; their mean 0.7265 / 0.8195
+    assert "| the paper, KLC+APL (before refinement) | 0.689 / 0.765 | 0.764 / 0.874 | 0.726 / 0.820 |" in text
+    assert "| ablation_none | 0.700 / 0.700 | 0.700 / 0.900 | **0.700 / 0.800** |" in text
+    assert set(worse) == {"ablation_none recall mug (contact table): 0.700 < 0.765",
+                          "ablation_none precision pen (contact table): 0.700 < 0.764"}
+    assert bench.contact_consistency_table(summary, {"init_mean_allegro": "dexfg/allegro"}) == ("", [])
