@@ -11,7 +11,8 @@ def build_parser() -> argparse.ArgumentParser:
     from dexfg_framework.versions import code_fingerprint, versions_line
 
     parser = argparse.ArgumentParser(prog="dexfg", description="DexFG: functional dexterous grasp synthesis")
-    parser.add_argument("--version", action="version", version=f"dexfg {__version__}, code {code_fingerprint()} ({versions_line()})")
+    parser.add_argument("--version", action="version",
+                        version=f"dexfg {__version__}, code {code_fingerprint()} ({versions_line()})")
     sub = parser.add_subparsers(dest="command", required=True)
     hands.add_parser(sub)
     categories.add_parser(sub)

@@ -193,7 +193,8 @@ def _spill(d_obj: torch.Tensor, contact: torch.Tensor, mask: torch.Tensor, dista
     d_obj: (B, N) the hand's signed distance at the object samples, metres; contact: (B, N) the
     demonstration's diffused contact map; mask: (B, N) 1 for real samples, 0 for padding.
     """
-    outside = contact < contact_value(torch.tensor(distance / CM, dtype=d_obj.dtype)) - 1e-6
+    at = contact_value(torch.tensor(distance / CM, dtype=d_obj.dtype, device=d_obj.device))
+    outside = contact < at - 1e-6
     near = torch.relu(distance - d_obj * CM)  # deeper inside the hand counts more, without a cap
     return (near * outside * mask).sum(1)  # a sum, as the interpenetration term's
 
