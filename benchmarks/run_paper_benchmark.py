@@ -36,7 +36,8 @@ sys.path.insert(0, str(ROOT))
 #: the optional surface-coverage term (docs/evaluation/README.md, "Coverage measured from the surface")
 COVERAGE = {"surface_coverage": 30.0, "coverage_margin": 0.1}
 #: surface coverage with the optional spill term (the hand kept off the samples the demonstration did
-#: not touch): chosen on the quick objects (docs/evaluation/README.md, "Precision: the spill term")
+#: not touch): chosen on the quick objects, the same on training instances (docs/evaluation/README.md,
+#: "Precision: the spill term")
 SPILL = {"surface_coverage": 60.0, "coverage_margin": 0.1, "spill": 2.0}
 #: row name -> (planner, hand, loss terms off, refine[, config_with overrides])
 ROWS: dict[str, tuple] = {
