@@ -153,7 +153,7 @@ def cmd_synth(args) -> int:
 
 def cmd_show(args) -> int:
     from dexfg_framework.cli.common import damaged_exit, print_problem
-    from dexfg_framework.synth.dataset import GraspDataset
+    from dexfg_framework.synth.dataset import NOT_RECORDED, GraspDataset
 
     ds = GraspDataset.open(args.folder, on_problem=print_problem)
     s = ds.summary()
@@ -164,7 +164,7 @@ def cmd_show(args) -> int:
         print(f"  instances: {', '.join(s['instances'])}")
         print(f"  refined in MuJoCo: {s['refined']}; mean {s['mean_seconds']} s per object; "
               f"DexFG {s['framework_version']}, hand spec {str(s['hand_spec_hash'])[:12]}, "
-              f"code {s['code'] or 'not recorded'}")
+              f"code {s['code'] or NOT_RECORDED}")
         if s["code_resumed"]:  # records from more than one version of the code
             print(f"  resumed by other code: {', '.join(s['code_resumed'])}")
             print("  records by code: " + ", ".join(f"{c} {n}" for c, n in s["records_by_code"].items()))

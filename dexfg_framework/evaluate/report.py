@@ -22,13 +22,11 @@ from dexfg_framework.evaluate.protocol import PHASES
 from dexfg_framework.optim.losses import LossWeights
 from dexfg_framework.retarget.mapping import MappingConfig
 from dexfg_framework.sim.refine import RefineConfig
-from dexfg_framework.synth.dataset import EVAL_LOCK_FILE, GraspDataset, WriterLock
+from dexfg_framework.synth.dataset import EVAL_LOCK_FILE, GraspDataset, WriterLock, count_codes
 from dexfg_framework.synth.pipeline import LOSS_GROUPS
 from dexfg_framework.versions import code_fingerprint
 
 EVAL_FILE = "evaluation.jsonl"
-#: How a result whose code fingerprint was not kept (made before results kept it) is counted.
-NOT_RECORDED = "not recorded"
 #: JSON fields of the summary and the metrics they average.
 SUMMARY_METRICS = ["success_rate", "eps_quality", "eps_graspit_l1", "eps_graspit_linf", "q1_dexgraspnet",
                    "object_displacement", "hand_rotation_distance",
@@ -190,19 +188,11 @@ def summarise(results: list[dict]) -> dict:
         entry = block(rm)
         entry["categories"] = {c: block([r for r in rm if r["category"] == c]) for c in categories
                                if any(r["category"] == c for r in rm)}
-        entry["code"] = {"made": _count_codes(r.get("made_by_code") for r in rm),
-                         "evaluated": _count_codes(r.get("eval_code") for r in rm)}
+        entry["code"] = {"made": count_codes(r.get("made_by_code") for r in rm),
+                         "evaluated": count_codes(r.get("eval_code") for r in rm)}
         summary["methods"][m] = entry
     summary["categories"] = {c: block([r for r in results if r["category"] == c]) for c in categories}
     return summary
-
-
-def _count_codes(codes) -> dict[str, int]:
-    """code fingerprint -> how many results it made or evaluated (None counted as "not recorded")."""
-    out: dict[str, int] = {}
-    for c in codes:
-        out[c or NOT_RECORDED] = out.get(c or NOT_RECORDED, 0) + 1
-    return dict(sorted(out.items()))
 
 
 def code_table(summary: dict) -> str:

@@ -39,6 +39,8 @@ LOCK_FILE = "writer.lock"
 EVAL_LOCK_FILE = "evaluation.lock"  # the one process appending to DIR/evaluation.jsonl
 QUARANTINE_SUFFIX = ".quarantine"
 RECORDS_PER_SHARD = 200
+#: How a record or result whose code fingerprint was not kept (made before they kept it) is named.
+NOT_RECORDED = "not recorded"
 
 
 class DatasetWarning(UserWarning):
@@ -291,6 +293,15 @@ def _read_holder(fd: int) -> dict:
 
 
 # ---------------------------------------------------------------------------------- the dataset
+def count_codes(codes) -> dict[str, int]:
+    """code fingerprint -> how many of ``codes`` (records or results) name it, sorted; None (made
+    before they kept their code) is counted as :data:`NOT_RECORDED`."""
+    out: dict[str, int] = {}
+    for c in codes:
+        out[c or NOT_RECORDED] = out.get(c or NOT_RECORDED, 0) + 1
+    return dict(sorted(out.items()))
+
+
 def _warn(problem: LineProblem) -> None:
     warnings.warn(str(problem), DatasetWarning, stacklevel=3)
 
@@ -351,7 +362,7 @@ class GraspDataset:
                 old = {**old, "instances": list(old.get("instances", [])) + more}
             if old.get("code") != code and code not in old.get("code_resumed", []):
                 print(f"dexfg: {path}: resuming a dataset made by other DexFG code (its code "
-                      f"{old.get('code') or 'not recorded'}, this code {code}); the records already there "
+                      f"{old.get('code') or NOT_RECORDED}, this code {code}); the records already there "
                       "stay as that code made them", file=sys.stderr)
                 old = {**old, "code_resumed": list(old.get("code_resumed", [])) + [code]}
                 changed = True
@@ -472,10 +483,6 @@ class GraspDataset:
 
     def summary(self) -> dict:
         recs = list(self.records())
-        made: dict[str, int] = {}
-        for r in recs:
-            code = self.made_by(r) or "not recorded"
-            made[code] = made.get(code, 0) + 1
         refined = [r for r in recs if r.get("refined")]
         times = [r["timing"]["total"] for r in recs if isinstance(r.get("timing"), dict) and "total" in r["timing"]]
         return {"folder": str(self.folder), "hand": self.manifest.get("hand"),
@@ -485,7 +492,7 @@ class GraspDataset:
                 "planned_instances": self.manifest.get("instances"),
                 "framework_version": self.manifest.get("framework_version"),
                 "code": self.manifest.get("code"), "code_resumed": self.manifest.get("code_resumed", []),
-                "records_by_code": dict(sorted(made.items())),
+                "records_by_code": count_codes(self.made_by(r) for r in recs),
                 "hand_spec_hash": self.manifest.get("hand_spec_hash"),
                 "refined": len(refined),
                 "mean_seconds": round(sum(times) / len(times), 2) if times else None,
