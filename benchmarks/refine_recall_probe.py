@@ -15,6 +15,7 @@ touches the object or its servo lags its command by ``--stall-deg`` (a finger th
 underactuated hand closes), then scored with the SR protocol as ``dexfg eval`` does.
 """
 import argparse
+import dataclasses
 import time
 
 import dexfg_framework  # noqa: F401  (first: it sets OMP_WAIT_POLICY before torch loads OpenMP)
@@ -46,7 +47,7 @@ def deepest_contact(ev: GraspEvaluator, obj, q: torch.Tensor, W: torch.Tensor) -
 def own_link_closing(stall_deg: float):
     """A ``close_to_contact`` replacement: each flexion servo stops when its own link touches the
     object or it lags its command by ``stall_deg``."""
-    def close(m, d, idx, model, command, cfg):
+    def close(m, d, idx, model, command, cfg, margins=None):
         step = R.joint_steps(model, np.radians(cfg.close_deg), cfg.close_prismatic) / cfg.close_contact_steps
         direction = R.closing_direction(model)
         own = [int(m.jnt_bodyid[m.actuator_trnid[a, 0]]) for a in range(m.nu)]
@@ -54,7 +55,7 @@ def own_link_closing(stall_deg: float):
         stopped = direction == 0
         target = command.astype(np.float64).copy()
         for _ in range(cfg.close_contact_steps):
-            touching = {int(m.geom_bodyid[g]) for _, g in R._object_contacts(d, idx)}
+            touching = R._touching_bodies(m, d, idx, margins)
             stalled = np.abs(target - d.qpos[qadr]) > np.radians(stall_deg)
             stopped |= np.array([own[a] in touching for a in range(m.nu)]) | stalled
             target = np.where(stopped, target, np.clip(target + direction * step, model.lower, model.upper))
@@ -88,8 +89,8 @@ def probe(folder: str) -> np.ndarray:
     return a
 
 
-def rerefine(folder: str, cfg: R.RefineConfig) -> list[tuple[float, float, float]]:
-    """(precision, recall, success) of each record's optimised grasp refined with ``cfg`` (and the
+def rerefine(folder: str, cfg: R.RefineConfig) -> list[tuple[float, ...]]:
+    """(precision, recall, success, penetration depth cm, self-penetration volume cm3) of each record's optimised grasp refined with ``cfg`` (and the
     closing step in ``R.close_to_contact``), the SR protocol as ``dexfg eval``'s."""
     recs = list(GraspDataset.open(folder).records())
     ev = GraspEvaluator(recs[0]["hand"], recs[0]["category"], EvalConfig(), demo=recs[0].get("demo"))
@@ -98,27 +99,37 @@ def rerefine(folder: str, cfg: R.RefineConfig) -> list[tuple[float, float, float
         q, W = recorded_grasp(ev.model, rec, "optimized")
         rr = R.refine_grasp(ev.model, ev.target(rec["instance"]).obj, q, W, cfg)
         e = ev.evaluate({**rec, "refined": refined_record(ev.model, rr)})
-        out.append((e["precision"], e["recall"], float(e["success"])))
+        out.append((e["precision"], e["recall"], float(e["success"]), e["penetration_depth_cm"],
+                    e["self_penetration_volume_cm3"]))
     a = np.array(out)
     print(f"{recs[0]['hand']:11s} {recs[0]['category']:12s} re-refined: P {a[:, 0].mean():.3f} R {a[:, 1].mean():.3f} "
-          f"SR {a[:, 2].mean():.2f}", flush=True)
+          f"SR {a[:, 2].mean():.2f} pen. depth {a[:, 3].mean():.2f} cm self-pen. {a[:, 4].mean():.2f} cm3", flush=True)
     return out
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("datasets", nargs="+")
-    ap.add_argument("--rerefine", choices=["own"], default=None, help="refine again with this closing step")
+    ap.add_argument("--rerefine", choices=["own", "default"], default=None,
+                    help="refine again: with the own-link closing step, or sim/refine.py's")
     ap.add_argument("--stall-deg", type=float, default=10.0)
+    ap.add_argument("--tolerance-mm", type=float, default=0.0, help="with --rerefine: RefineConfig.penetration_tolerance")
+    ap.add_argument("--close-deg", type=float, default=None, help="with --rerefine: RefineConfig.close_deg")
     args = ap.parse_args()
     torch.set_num_threads(1)
     print(environment_line())
     t0 = time.perf_counter()
     if args.rerefine:
-        R.close_to_contact = own_link_closing(args.stall_deg)
-        a = np.array([x for f in args.datasets for x in rerefine(f, R.RefineConfig())])
-        print(f"all {len(a)} grasps, closing '{args.rerefine}' (stall {args.stall_deg:g} deg): precision "
-              f"{a[:, 0].mean():.3f} recall {a[:, 1].mean():.3f} SR {a[:, 2].mean():.3f} "
+        if args.rerefine == "own":
+            R.close_to_contact = own_link_closing(args.stall_deg)
+        cfg = R.RefineConfig(penetration_tolerance=args.tolerance_mm / 1000)
+        if args.close_deg is not None:
+            cfg = dataclasses.replace(cfg, close_deg=args.close_deg)
+        a = np.array([x for f in args.datasets for x in rerefine(f, cfg)])
+        print(f"all {len(a)} grasps, closing '{args.rerefine}' (stall {args.stall_deg:g} deg, close "
+              f"{cfg.close_deg:g} deg, tolerance {args.tolerance_mm:g} mm): precision "
+              f"{a[:, 0].mean():.3f} recall {a[:, 1].mean():.3f} SR {a[:, 2].mean():.3f} pen. depth "
+              f"{a[:, 3].mean():.2f} cm self-pen. vol. {a[:, 4].mean():.2f} cm3 "
               f"({time.perf_counter() - t0:.0f} s)")
         return
     a = np.concatenate([probe(f) for f in args.datasets])

@@ -39,6 +39,12 @@ COVERAGE = {"surface_coverage": 30.0, "coverage_margin": 0.1}
 #: not touch): chosen on the quick objects, the same on training instances (docs/evaluation/README.md,
 #: "Precision: the spill term")
 SPILL = {"surface_coverage": 60.0, "coverage_margin": 0.1, "spill": 2.0}
+#: the spill setting with the fingers kept out of each other (L_SP's weight up), per hand, chosen on
+#: training instances (docs/evaluation/README.md, "Fingers inside each other, and a refinement that
+#: keeps contact"); refined with a penetration tolerance (TOLERANCE_MM) so the contact is kept
+FUNCTIONAL = {"allegro": {"surface_coverage": 75.0, "coverage_margin": 0.1, "spill": 2.5, "lambda7": 20.0},
+              "schunk_svh": {"surface_coverage": 100.0, "coverage_margin": 0.1, "spill": 4.0, "lambda7": 5.0}}
+TOLERANCE_MM = 6.0
 #: row name -> (planner, hand, loss terms off, refine[, config_with overrides])
 ROWS: dict[str, tuple] = {
     "dexfg_allegro": ("dexfg", "allegro", (), True),
@@ -67,9 +73,16 @@ ROWS: dict[str, tuple] = {
     "spill_unrefined_allegro": ("dexfg", "allegro", (), False, {"weights": SPILL}),
     "spill_unrefined_svh": ("dexfg", "schunk_svh", (), False, {"weights": SPILL}),
     "spill_allegro": ("dexfg", "allegro", (), True, {"weights": SPILL}),
+    # issue 19.4: the same with the fingers kept apart, unrefined and refined with a tolerance
+    "functional_unrefined_allegro": ("dexfg", "allegro", (), False, {"weights": FUNCTIONAL["allegro"]}),
+    "functional_allegro": ("dexfg", "allegro", (), True,
+                           {"weights": FUNCTIONAL["allegro"], "refine_tolerance_mm": TOLERANCE_MM}),
+    "functional_unrefined_svh": ("dexfg", "schunk_svh", (), False, {"weights": FUNCTIONAL["schunk_svh"]}),
+    "functional_svh": ("dexfg", "schunk_svh", (), True,
+                       {"weights": FUNCTIONAL["schunk_svh"], "refine_tolerance_mm": TOLERANCE_MM}),
 }
 #: rows that --quick leaves out unless --rows names them
-EXTRA_ROW_PREFIXES = ("ablation_", "init_", "coverage_", "spill_")
+EXTRA_ROW_PREFIXES = ("ablation_", "init_", "coverage_", "spill_", "functional_")
 CATEGORIES = ["spray_bottle", "mug", "knife", "pen", "key", "camera", "phone", "flashlight", "hammer", "scissors"]
 
 #: the paper's Table V, SR per category in CATEGORIES' order, and its average
@@ -104,8 +117,9 @@ PAPER_VI = {
 PAPER_CONTACT = {"spray_bottle": (0.752, 0.853), "mug": (0.689, 0.765), "knife": (0.793, 0.822),
                  "pen": (0.764, 0.874), "key": (0.781, 0.929)}
 #: our rows of synthesised grasps set beside it: unrefined first, then the refined defaults
-CONTACT_ROWS = ["ablation_none", "coverage_unrefined_allegro", "spill_unrefined_allegro", "ablation_none_svh",
-                "coverage_unrefined_svh", "spill_unrefined_svh", "dexfg_allegro", "dexfg_svh", "spill_allegro"]
+CONTACT_ROWS = ["ablation_none", "coverage_unrefined_allegro", "spill_unrefined_allegro", "functional_unrefined_allegro",
+                "ablation_none_svh", "coverage_unrefined_svh", "spill_unrefined_svh", "functional_unrefined_svh",
+                "dexfg_allegro", "dexfg_svh", "spill_allegro", "functional_allegro", "functional_svh"]
 
 
 def _row_labels(out: Path, rows: list[str], summary: dict) -> dict[str, str]:

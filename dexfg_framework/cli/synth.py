@@ -46,6 +46,9 @@ def add_parser(sub) -> None:
     s.add_argument("--close-deg", type=float, default=None,
                    help="after the refinement, close each finger onto the object by up to this many degrees, "
                         "stopping at contact (default 30; 0: no closing step, the paper's refinement)")
+    s.add_argument("--refine-tolerance", type=float, default=None, metavar="MM",
+                   help="hand-object penetration the refinement leaves where the optimisation put it, mm; only "
+                        "deeper penetration is pushed out (default 0: all of it; the paper's refined grasps keep 9.4 mm)")
     s.add_argument("--free-finger-weight", type=float, default=None,
                    help="the mapping's weight for fingers that do not touch the object in the demonstration, "
                         "task vectors and joint goals alike (default 0.2; 1: the paper, every finger alike)")
@@ -105,7 +108,7 @@ def cmd_synth(args) -> int:
                     seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
                     refine_mode=args.refine_mode, weights=weight_arguments(args.weight),
                     close_deg=args.close_deg, free_finger_weight=args.free_finger_weight,
-                    contact_sides=args.contact_sides)
+                    contact_sides=args.contact_sides, refine_tolerance_mm=args.refine_tolerance)
     config_with(**settings)  # the arguments checked before anything else
     # --out first: a file, an uncreatable path, another run's dataset or a second writer is refused
     # before the registry, the hand and the category are loaded

@@ -56,6 +56,8 @@ def method_label(manifest: dict) -> str:
         label += f" surface-coverage={weights['surface_coverage']:g}"
     if weights.get("spill"):
         label += f" spill={weights['spill']:g}"
+    if weights.get("lambda7", LossWeights().lambda7) not in (LossWeights().lambda7, 0):  # 0: named by -L_SP
+        label += f" self-pen={weights['lambda7']:g}"
     if cfg.get("init", "mapping") != "mapping":
         label += f" init={cfg['init']}"
     elif cfg.get("planner", "dexfg") == "dexfg":
@@ -73,6 +75,9 @@ def method_label(manifest: dict) -> str:
         close = (cfg.get("refinement") or {}).get("close_deg", 0.0)
         if close != RefineConfig().close_deg:
             label += f" close={close:g}deg" if close else " no-close"
+        tolerance = (cfg.get("refinement") or {}).get("penetration_tolerance", 0.0)
+        if tolerance:
+            label += f" tolerance={tolerance * 1000:g}mm"
     return label
 
 

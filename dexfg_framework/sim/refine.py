@@ -10,6 +10,15 @@ The object is static and the servos hold the optimised joints. Two ways in (``Re
   through the object). Closer to a real execution, but fingers that must thread through an opening
   get stopped on its rim.
 
+``penetration_tolerance`` > 0 (metres; 0 by default) resolves only what lies deeper than it: the
+object's collision pieces get a negative contact margin, so a link within the tolerance of the
+object's inside is left where the optimisation put it and only deeper penetrations (the pokes) are
+pushed out; the closing step stops a finger at its first touch, as without a tolerance. The paper's own refined grasps
+keep 0.94 cm of penetration on average (its Table VI); this keeps a chosen, smaller amount, and the
+contact the optimisation made along with it. Hand-hand contacts keep their margins (self-penetration
+is resolved as before), and ``penetration_before`` / ``penetration_after`` are read with the scene's
+own margins either way.
+
 Then (``close_deg`` > 0: 30 by default; 0, ``dexfg synth --close-deg 0``, is the paper's
 refinement) the fingers are closed onto the object: each flexion servo's command moves towards the
 ``closed`` pose, up to ``close_deg`` degrees (``close_prismatic`` metres for a prismatic joint), and
@@ -23,6 +32,7 @@ record).
 from __future__ import annotations
 
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -49,6 +59,7 @@ class RefineConfig:
     close_deg: float = 30.0  # the closing step's largest motion per flexion joint, degrees (0: no closing)
     close_prismatic: float = 0.01  # m, for prismatic joints
     close_contact_steps: int = 300
+    penetration_tolerance: float = 0.0  # m: hand-object penetration up to this is left (0: all pushed out)
 
 
 @dataclass
@@ -148,10 +159,37 @@ def _subtree_bodies(m, body: int) -> set[int]:
     return out
 
 
-def close_to_contact(m, d, idx, model: HandModel, command: np.ndarray, cfg: RefineConfig) -> np.ndarray:
+@contextmanager
+def _margins_in_force(m, d, margins: np.ndarray | None):
+    """Within it, ``d``'s contacts are those of contact margins ``margins`` (ngeom,) (a tolerant
+    refinement's scene has lowered the object's); None or the margins in force: nothing changes."""
+    import mujoco  # lazy: MuJoCo, only when simulating
+
+    if margins is None or np.array_equal(m.geom_margin, margins):
+        yield
+        return
+    kept = m.geom_margin.copy()
+    m.geom_margin[:] = margins
+    mujoco.mj_collision(m, d)
+    try:
+        yield
+    finally:
+        m.geom_margin[:] = kept
+        mujoco.mj_collision(m, d)
+
+
+def _touching_bodies(m, d, idx, margins: np.ndarray | None) -> set[int]:
+    """Ids of the hand bodies in contact with the object, read with contact margins ``margins``."""
+    with _margins_in_force(m, d, margins):
+        return {int(m.geom_bodyid[g]) for _, g in _object_contacts(d, idx)}
+
+
+def close_to_contact(m, d, idx, model: HandModel, command: np.ndarray, cfg: RefineConfig,
+                     margins: np.ndarray | None = None) -> np.ndarray:
     """The closing step: each flexion servo's (Ja,) ``command`` moved towards ``closed`` by up to
     ``cfg.close_deg`` (``close_prismatic``) over ``close_contact_steps`` steps, each stopped once a link
-    it moves touches the object; returns the commands where they stopped."""
+    it moves touches the object (read with contact margins ``margins``, default those in force);
+    returns the commands where they stopped."""
     import mujoco  # lazy: MuJoCo, only when simulating
 
     step = joint_steps(model, np.radians(cfg.close_deg), cfg.close_prismatic) / cfg.close_contact_steps
@@ -160,7 +198,7 @@ def close_to_contact(m, d, idx, model: HandModel, command: np.ndarray, cfg: Refi
     stopped = direction == 0
     target = command.astype(np.float64).copy()
     for _ in range(cfg.close_contact_steps):
-        touching = {int(m.geom_bodyid[g]) for _, g in _object_contacts(d, idx)}
+        touching = _touching_bodies(m, d, idx, margins)
         stopped |= np.array([bool(touching & moved[a]) for a in range(m.nu)])
         target = np.where(stopped, target, np.clip(target + direction * step, model.lower, model.upper))
         d.ctrl[:] = target
@@ -179,20 +217,25 @@ def refine_grasp(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torc
     """Attempt the grasp (1, Ja) ``q`` at palm pose (1, 4, 4) ``wrist`` on the static ``obj``."""
     import mujoco  # lazy: MuJoCo, only when simulating
 
+    if not cfg.penetration_tolerance >= 0:
+        raise DexfgError(f"penetration tolerance {cfg.penetration_tolerance}: give 0 or more metres")
     t0 = time.perf_counter()
     m, idx = build_scene(model, obj, object_free=False, gravity=False, timestep=cfg.timestep)
+    margins = m.geom_margin.copy()
+    if cfg.penetration_tolerance > 0:  # a pair's margin is the sum of its geoms': contacts only deeper than the tolerance
+        m.geom_margin[idx.object_geoms] = -cfg.penetration_tolerance - float(margins[idx.hand_geoms].max())
     d = mujoco.MjData(m)
     q_t = q.detach().double()
     W = wrist.detach().double()[0].numpy()
 
     # the optimised grasp placed as it is: its penetration, and the reset mode's start
     reset_hand(m, d, idx, model, q_t[0].numpy(), W, q_t[0].numpy())
-    pen_before, _ = _penetration(m, d, idx)
+    pen_before, _ = _full_margin_penetration(m, d, idx, margins)
 
     if cfg.mode == "reset":
         for _ in range(cfg.close_steps + cfg.settle_steps):
             mujoco.mj_step(m, d)
-        return _closed(m, d, idx, model, q_t[0].numpy(), cfg, pen_before, t0)
+        return _closed(m, d, idx, model, q_t[0].numpy(), cfg, pen_before, t0, margins)
     if cfg.mode != "approach":
         raise DexfgError(f"refinement mode {cfg.mode!r}: choose reset or approach")
     # start: backed off along the palm normal, fingers part open
@@ -213,25 +256,32 @@ def refine_grasp(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torc
         mujoco.mj_step(m, d)
     for _ in range(cfg.settle_steps):
         mujoco.mj_step(m, d)
-    return _closed(m, d, idx, model, q_t[0].numpy(), cfg, pen_before, t0)
+    return _closed(m, d, idx, model, q_t[0].numpy(), cfg, pen_before, t0, margins)
 
 
-def _closed(m, d, idx, model, command: np.ndarray, cfg: RefineConfig, pen_before: float, t0: float) -> RefineResult:
+def _closed(m, d, idx, model, command: np.ndarray, cfg: RefineConfig, pen_before: float, t0: float,
+            margins: np.ndarray) -> RefineResult:
     """The refinement's result, after the closing step when ``cfg.close_deg`` asks for one."""
     import mujoco  # lazy: MuJoCo, only when simulating
 
     if cfg.close_deg <= 0:
-        return _result(m, d, idx, model, pen_before, t0)
-    stopped = close_to_contact(m, d, idx, model, command, cfg)
+        return _result(m, d, idx, model, pen_before, t0, margins)
+    stopped = close_to_contact(m, d, idx, model, command, cfg, margins)
     for _ in range(cfg.settle_steps):
         mujoco.mj_step(m, d)
-    out = _result(m, d, idx, model, pen_before, t0)
+    out = _result(m, d, idx, model, pen_before, t0, margins)
     out.command = torch.as_tensor(stopped, dtype=torch.float64)[None]
     return out
 
 
-def _result(m, d, idx, model, pen_before: float, t0: float) -> RefineResult:
-    pen_after, contacts = _penetration(m, d, idx)
+def _full_margin_penetration(m, d, idx, margins: np.ndarray) -> tuple[float, int]:
+    """:func:`_penetration` of ``d``'s state read with the scene's own contact margins ``margins``."""
+    with _margins_in_force(m, d, margins):
+        return _penetration(m, d, idx)
+
+
+def _result(m, d, idx, model, pen_before: float, t0: float, margins: np.ndarray) -> RefineResult:
+    pen_after, contacts = _full_margin_penetration(m, d, idx, margins)
     act_q = np.array([d.qpos[idx.hand_joint_qpos[model.joint_names.index(n)]] for n in model.actuated_joint_names])
     q_ref = model.clamp(torch.as_tensor(act_q)[None])
     W_ref = torch.as_tensor(palm_pose(m, d, idx, model))[None]

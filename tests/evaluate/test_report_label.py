@@ -36,3 +36,16 @@ def test_method_label_names_the_surface_coverage_term_when_it_is_on():
     # a category's own coverage weight for one hand (the SVH's mug) keeps the row's label
     assert _label("schunk_svh", optim={"weights": {"coverage": 30.0}}) == "dexfg/schunk_svh"
     assert _label("allegro", optim={"weights": {"surface_coverage": 0.0}}) == "dexfg/allegro"
+
+
+def test_method_label_names_the_self_penetration_weight_and_the_refinements_tolerance():
+    """Rows that differ only in L_SP's weight or in the penetration the refinement leaves get their
+    own labels (the report merges datasets by label)."""
+    spill = {"surface_coverage": 60.0, "spill": 2.0}
+    assert _label("allegro", optim={"weights": {**spill, "lambda7": 20.0}}, refine=False) == (
+        "dexfg/allegro surface-coverage=60 spill=2 self-pen=20 (no refine)")
+    assert _label("allegro", optim={"weights": {"lambda7": 0.0}}) == "dexfg/allegro -L_SP"
+    assert _label("allegro", optim={"weights": {"lambda7": 1.0}}) == "dexfg/allegro"
+    tolerant = {"close_deg": 30.0, "penetration_tolerance": 0.003}
+    assert _label("allegro", refinement=tolerant) == "dexfg/allegro tolerance=3mm"
+    assert _label("allegro", refinement={**tolerant, "penetration_tolerance": 0.0}) == "dexfg/allegro"

@@ -157,6 +157,36 @@ def test_refinement_removes_penetration(mug_synth):
     assert np.all(res.q[0].numpy() >= lo - 1e-6) and np.all(res.q[0].numpy() <= hi + 1e-6)
 
 
+def test_a_tolerant_refinement_leaves_shallow_penetration_and_pushes_out_deeper(mug_synth):
+    from dataclasses import replace
+
+    from dexfg_framework.errors import DexfgError
+    from dexfg_framework.optim.target import make_target
+    from dexfg_framework.sim.refine import RefineConfig, refine_grasp
+    from dexfg_framework.synth.pipeline import config_with
+
+    q0, _ = mug_synth.initial_grasp()
+    tgt = make_target(mug_synth.maps, mug_synth.demo.object, mug_synth.finger_map)
+    W = mug_synth.demo.wrist.clone()
+    W[0, :3, 3] += torch.as_tensor(-0.01 * W[0, :3, 2].numpy())  # pushed 1 cm into the mug
+    no_close = replace(RefineConfig(), close_deg=0.0)
+    full = refine_grasp(mug_synth.model, tgt.obj, q0, W, no_close)
+    kept = refine_grasp(mug_synth.model, tgt.obj, q0, W, replace(no_close, penetration_tolerance=0.004))
+    # the same start, read with the scene's own margins either way
+    assert kept.penetration_before == pytest.approx(full.penetration_before)
+    assert full.penetration_before > 0.006
+    # deeper than the tolerance is pushed out, what lies within it is left: more penetration than the
+    # full refinement leaves, less than at the start, and the grasp moved less
+    assert full.penetration_after < kept.penetration_after < full.penetration_before
+    assert kept.penetration_after < 0.004 + 0.0015
+    moved_full = float((full.wrist[0, :3, 3] - W[0, :3, 3]).norm()) + float((full.q - q0.double()).abs().sum())
+    moved_kept = float((kept.wrist[0, :3, 3] - W[0, :3, 3]).norm()) + float((kept.q - q0.double()).abs().sum())
+    assert moved_kept < moved_full
+    with pytest.raises(DexfgError, match="--refine-tolerance -1"):
+        config_with(refine_tolerance_mm=-1)
+    assert config_with(refine_tolerance_mm=3).refinement.penetration_tolerance == pytest.approx(0.003)
+
+
 def test_the_closing_step_closes_flexion_servos_only_and_stops_them_at_contact(mug_synth):
     from dataclasses import replace
 
