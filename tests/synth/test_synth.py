@@ -267,6 +267,9 @@ def test_bad_synth_arguments_fail_clearly(tmp_path):
     assert not (tmp_path / "x").exists()
     r = run_dexfg(["synth", "--hand", "shadow", "--category", "mug", "--off", "lambda9", "--out", str(tmp_path / "y")])
     assert r.returncode == 2 and "lambda9" in r.stderr
+    r = run_dexfg(["synth", "--hand", "shadow", "--category", "mug", "--refine-tolerance", "-1", "--out", str(tmp_path / "z")])
+    assert r.returncode == 2 and "--refine-tolerance -1" in r.stderr and "Traceback" not in r.stderr
+    assert not (tmp_path / "z").exists()
 
 
 HANDS = ["shadow", "schunk_svh", "hit_dlr_ii", "allegro", "barrett", "parallel_gripper", "human"]
