@@ -42,8 +42,10 @@ SPILL = {"surface_coverage": 60.0, "coverage_margin": 0.1, "spill": 2.0}
 #: the spill setting with the fingers kept out of each other (L_SP's weight up), per hand, chosen on
 #: training instances (docs/evaluation/README.md, "Fingers inside each other, and a refinement that
 #: keeps contact"); refined with a penetration tolerance (TOLERANCE_MM) so the contact is kept
-FUNCTIONAL = {"allegro": {"surface_coverage": 75.0, "coverage_margin": 0.1, "spill": 2.5, "lambda7": 20.0},
+FUNCTIONAL = {"allegro": {"surface_coverage": 75.0, "coverage_margin": 0.1, "spill": 3.0, "lambda7": 20.0},
               "schunk_svh": {"surface_coverage": 100.0, "coverage_margin": 0.1, "spill": 4.0, "lambda7": 5.0}}
+#: Allegro's functional rows optimise 10 seeds for 400 steps and keep the best 5 (chosen with the weights)
+FUNCTIONAL_SEARCH = {"allegro": {"seeds": 10, "steps": 400}, "schunk_svh": {}}
 TOLERANCE_MM = 6.0
 #: row name -> (planner, hand, loss terms off, refine[, config_with overrides])
 ROWS: dict[str, tuple] = {
@@ -74,9 +76,11 @@ ROWS: dict[str, tuple] = {
     "spill_unrefined_svh": ("dexfg", "schunk_svh", (), False, {"weights": SPILL}),
     "spill_allegro": ("dexfg", "allegro", (), True, {"weights": SPILL}),
     # issue 19.4: the same with the fingers kept apart, unrefined and refined with a tolerance
-    "functional_unrefined_allegro": ("dexfg", "allegro", (), False, {"weights": FUNCTIONAL["allegro"]}),
-    "functional_allegro": ("dexfg", "allegro", (), True,
-                           {"weights": FUNCTIONAL["allegro"], "refine_tolerance_mm": TOLERANCE_MM}),
+    "functional_unrefined_allegro": ("dexfg", "allegro", (), False,
+                                     {"weights": FUNCTIONAL["allegro"], **FUNCTIONAL_SEARCH["allegro"]}),
+    "functional_allegro": ("dexfg", "allegro", (), True, {"weights": FUNCTIONAL["allegro"],
+                                                          **FUNCTIONAL_SEARCH["allegro"],
+                                                          "refine_tolerance_mm": TOLERANCE_MM}),
     "functional_unrefined_svh": ("dexfg", "schunk_svh", (), False, {"weights": FUNCTIONAL["schunk_svh"]}),
     "functional_svh": ("dexfg", "schunk_svh", (), True,
                        {"weights": FUNCTIONAL["schunk_svh"], "refine_tolerance_mm": TOLERANCE_MM}),

@@ -20,6 +20,7 @@ from dexfg_framework.atomic import atomic_write
 from dexfg_framework.evaluate.metrics import EvalConfig, evaluate_records
 from dexfg_framework.evaluate.protocol import PHASES
 from dexfg_framework.optim.losses import LossWeights
+from dexfg_framework.optim.optimize import OptimConfig
 from dexfg_framework.retarget.mapping import MappingConfig
 from dexfg_framework.sim.refine import RefineConfig
 from dexfg_framework.synth.dataset import EVAL_LOCK_FILE, GraspDataset, WriterLock, count_codes
@@ -58,6 +59,11 @@ def method_label(manifest: dict) -> str:
         label += f" spill={weights['spill']:g}"
     if weights.get("lambda7", LossWeights().lambda7) not in (LossWeights().lambda7, 0):  # 0: named by -L_SP
         label += f" self-pen={weights['lambda7']:g}"
+    optim = cfg.get("optim") or {}
+    if cfg.get("planner", "dexfg") == "dexfg":  # a wider search than the default 5 seeds x 200 steps
+        for key, default in (("seeds", OptimConfig().seeds), ("steps", OptimConfig().steps)):
+            if optim.get(key, default) != default:
+                label += f" {key}={optim[key]}"
     if cfg.get("init", "mapping") != "mapping":
         label += f" init={cfg['init']}"
     elif cfg.get("planner", "dexfg") == "dexfg":

@@ -49,3 +49,10 @@ def test_method_label_names_the_self_penetration_weight_and_the_refinements_tole
     tolerant = {"close_deg": 30.0, "penetration_tolerance": 0.003}
     assert _label("allegro", refinement=tolerant) == "dexfg/allegro tolerance=3mm"
     assert _label("allegro", refinement={**tolerant, "penetration_tolerance": 0.0}) == "dexfg/allegro"
+
+
+def test_method_label_names_a_wider_search():
+    """More seeds or steps than the default 5 x 200 make another row."""
+    assert _label("allegro", optim={"seeds": 10, "steps": 400}) == "dexfg/allegro seeds=10 steps=400"
+    assert _label("allegro", optim={"seeds": 5, "steps": 200}) == "dexfg/allegro"
+    assert _label("allegro", planner="graspit", optim={"steps": 50}, refine=False) == "graspit/allegro (no refine)"
