@@ -1,6 +1,6 @@
 """Probe for issue 19.4: where the MuJoCo refinement loses functionality recall, per grasp.
 
-    .venv/bin/python benchmarks/refine_recall_probe.py DATASET [DATASET ...] [--rerefine own --stall-deg 10]
+    .venv/bin/python benchmarks/refine_recall_probe.py DATASET [DATASET ...] [--rerefine own|default --stall-deg 10 --tolerance-mm 0]
 
 DATASET: dataset folders of refined DexFG grasps (e.g. ``bench_recall.py --refine --out DIR``'s
 DIR/HAND/CATEGORY; nothing in them is changed). For each grasp: recall of the optimised and of the
@@ -13,6 +13,9 @@ deepest hand-object penetration and the hand body it is on (what the refinement 
 stopped when the link it moves itself (not any link below it, as ``sim/refine.py``'s closing step)
 touches the object or its servo lags its command by ``--stall-deg`` (a finger that wraps, as an
 underactuated hand closes), then scored with the SR protocol as ``dexfg eval`` does.
+``--rerefine default``: refined again as ``sim/refine.py`` does; with either, ``--tolerance-mm T``
+(the refinement's penetration tolerance) and ``--close-deg D`` (its closing step), e.g.
+``--rerefine default --tolerance-mm 6`` for the tolerance table of docs/evaluation/README.md.
 """
 import argparse
 import dataclasses
@@ -90,8 +93,9 @@ def probe(folder: str) -> np.ndarray:
 
 
 def rerefine(folder: str, cfg: R.RefineConfig) -> list[tuple[float, ...]]:
-    """(precision, recall, success, penetration depth cm, self-penetration volume cm3) of each record's optimised grasp refined with ``cfg`` (and the
-    closing step in ``R.close_to_contact``), the SR protocol as ``dexfg eval``'s."""
+    """(precision, recall, success, penetration depth cm, self-penetration volume cm3) of each
+    record's optimised grasp refined with ``cfg`` (and the closing step in ``R.close_to_contact``),
+    the SR protocol as ``dexfg eval``'s."""
     recs = list(GraspDataset.open(folder).records())
     ev = GraspEvaluator(recs[0]["hand"], recs[0]["category"], EvalConfig(), demo=recs[0].get("demo"))
     out = []
@@ -113,9 +117,12 @@ def main() -> None:
     ap.add_argument("--rerefine", choices=["own", "default"], default=None,
                     help="refine again: with the own-link closing step, or sim/refine.py's")
     ap.add_argument("--stall-deg", type=float, default=10.0)
-    ap.add_argument("--tolerance-mm", type=float, default=0.0, help="with --rerefine: RefineConfig.penetration_tolerance")
+    ap.add_argument("--tolerance-mm", type=float, default=0.0,
+                    help="with --rerefine: RefineConfig.penetration_tolerance, mm")
     ap.add_argument("--close-deg", type=float, default=None, help="with --rerefine: RefineConfig.close_deg")
     args = ap.parse_args()
+    if not args.rerefine and (args.tolerance_mm or args.close_deg is not None):
+        ap.error("--tolerance-mm and --close-deg go with --rerefine")
     torch.set_num_threads(1)
     print(environment_line())
     t0 = time.perf_counter()

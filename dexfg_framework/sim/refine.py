@@ -13,9 +13,9 @@ The object is static and the servos hold the optimised joints. Two ways in (``Re
 ``penetration_tolerance`` > 0 (metres; 0 by default) resolves only what lies deeper than it: the
 object's collision pieces get a negative contact margin, so a link within the tolerance of the
 object's inside is left where the optimisation put it and only deeper penetrations (the pokes) are
-pushed out; the closing step stops a finger at its first touch, as without a tolerance. The paper's own refined grasps
-keep 0.94 cm of penetration on average (its Table VI); this keeps a chosen, smaller amount, and the
-contact the optimisation made along with it. Hand-hand contacts keep their margins (self-penetration
+pushed out; the closing step stops a finger at its first touch, as without a tolerance. The paper's
+own refined grasps keep 0.94 cm of penetration on average (its Table VI); this keeps a chosen,
+smaller amount, and the contact the optimisation made along with it. Hand-hand contacts keep their margins (self-penetration
 is resolved as before), and ``penetration_before`` / ``penetration_after`` are read with the scene's
 own margins either way.
 
@@ -222,7 +222,8 @@ def refine_grasp(model: HandModel, obj: ObjectMesh, q: torch.Tensor, wrist: torc
     t0 = time.perf_counter()
     m, idx = build_scene(model, obj, object_free=False, gravity=False, timestep=cfg.timestep)
     margins = m.geom_margin.copy()
-    if cfg.penetration_tolerance > 0:  # a pair's margin is the sum of its geoms': contacts only deeper than the tolerance
+    if cfg.penetration_tolerance > 0:
+        # a pair's margin is the sum of its geoms': only contacts deeper than the tolerance are made
         m.geom_margin[idx.object_geoms] = -cfg.penetration_tolerance - float(margins[idx.hand_geoms].max())
     d = mujoco.MjData(m)
     q_t = q.detach().double()

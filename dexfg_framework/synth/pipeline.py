@@ -515,8 +515,9 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
             raise DexfgError(f"--close-deg {close_deg}: give 0 (no closing step) to 90 degrees")
         kw["refinement"] = replace(kw.get("refinement", base.refinement), close_deg=float(close_deg))
     if refine_tolerance_mm is not None:
-        if isinstance(refine_tolerance_mm, bool) or not math.isfinite(refine_tolerance_mm) or not (0 <= refine_tolerance_mm <= 20):
-            raise DexfgError(f"--refine-tolerance {refine_tolerance_mm}: give 0 (every penetration pushed out) to 20 mm")
+        t = refine_tolerance_mm
+        if isinstance(t, bool) or not math.isfinite(t) or not (0 <= t <= 20):
+            raise DexfgError(f"--refine-tolerance {t}: give 0 (every penetration pushed out) to 20 mm")
         kw["refinement"] = replace(kw.get("refinement", base.refinement),
                                    penetration_tolerance=float(refine_tolerance_mm) / 1000)
     if free_finger_weight is not None:
