@@ -202,7 +202,8 @@ def test_dexfg_eval_cli_json_and_report(tmp_path, capsys):
                for line in f.read_text().splitlines()]
     assert len(records) == 2 and all(r["code"] == code for r in records)
     text = report.read_text()
-    assert f"| dexfg/parallel_gripper | `{code}` | `{code}` |" in text and "Mixed code" not in text
+    # (the row's label names the short search: 2 seeds x 5 steps, not the default 5 x 200)
+    assert f"| dexfg/parallel_gripper seeds=2 steps=5 | `{code}` | `{code}` |" in text and "Mixed code" not in text
     # evaluated again: every result comes from the cache, nothing is added
     assert main(["eval", str(out), "--json", "--workers", "1"]) == 0
     assert json.loads(capsys.readouterr().out) == {k: v for k, v in s.items()}
