@@ -45,7 +45,8 @@ def method_label(manifest: dict) -> str:
     """A short name for what made a dataset, from its manifest's config."""
     cfg = manifest.get("config") or {}
     label = f"{cfg.get('planner', 'dexfg')}/{manifest.get('hand')}"
-    weights = (cfg.get("optim") or {}).get("weights") or {}
+    optim = cfg.get("optim") or {}
+    weights = optim.get("weights") or {}
     zero = {k for k, v in weights.items() if v == 0 and getattr(LossWeights(), k, 0) != 0}
     off = [g for g, ws in LOSS_GROUPS.items() if all(w in zero for w in ws)]
     off += sorted(zero - {w for g in off for w in LOSS_GROUPS[g]})
@@ -59,7 +60,6 @@ def method_label(manifest: dict) -> str:
         label += f" spill={weights['spill']:g}"
     if weights.get("lambda7", LossWeights().lambda7) not in (LossWeights().lambda7, 0):  # 0: named by -L_SP
         label += f" self-pen={weights['lambda7']:g}"
-    optim = cfg.get("optim") or {}
     if cfg.get("planner", "dexfg") == "dexfg":  # a wider search than the default 5 seeds x 200 steps
         for key, default in (("seeds", OptimConfig().seeds), ("steps", OptimConfig().steps)):
             if optim.get(key, default) != default:

@@ -162,7 +162,10 @@ def _subtree_bodies(m, body: int) -> set[int]:
 @contextmanager
 def _margins_in_force(m, d, margins: np.ndarray | None):
     """Within it, ``d``'s contacts are those of contact margins ``margins`` (ngeom,) (a tolerant
-    refinement's scene has lowered the object's); None or the margins in force: nothing changes."""
+    refinement's scene has lowered the object's); None or the margins in force: nothing changes.
+    After it the margins in force are back, and ``d.contact`` stays as read until the next
+    ``mj_step`` / ``mj_forward`` recomputes it (every caller steps or stops next, so a second
+    collision pass here would be thrown away)."""
     import mujoco  # lazy: MuJoCo, only when simulating
 
     if margins is None or np.array_equal(m.geom_margin, margins):
@@ -175,7 +178,6 @@ def _margins_in_force(m, d, margins: np.ndarray | None):
         yield
     finally:
         m.geom_margin[:] = kept
-        mujoco.mj_collision(m, d)
 
 
 def _touching_bodies(m, d, idx, margins: np.ndarray | None) -> set[int]:

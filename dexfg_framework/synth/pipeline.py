@@ -519,7 +519,7 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
         if isinstance(t, bool) or not math.isfinite(t) or not (0 <= t <= 20):
             raise DexfgError(f"--refine-tolerance {t}: give 0 (every penetration pushed out) to 20 mm")
         kw["refinement"] = replace(kw.get("refinement", base.refinement),
-                                   penetration_tolerance=float(refine_tolerance_mm) / 1000)
+                                   penetration_tolerance=float(t) / 1000)
     if free_finger_weight is not None:
         if not (0 <= free_finger_weight <= 1):
             raise DexfgError(f"--free-finger-weight {free_finger_weight}: give 0 to 1 (1: every finger alike)")
