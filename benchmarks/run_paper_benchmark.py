@@ -46,6 +46,15 @@ FUNCTIONAL = {"allegro": {"surface_coverage": 75.0, "coverage_margin": 0.1, "spi
               "schunk_svh": {"surface_coverage": 100.0, "coverage_margin": 0.1, "spill": 4.0, "lambda7": 5.0}}
 #: Allegro's functional rows optimise 10 seeds for 400 steps and keep the best 5 (chosen with the weights)
 FUNCTIONAL_SEARCH = {"allegro": {"seeds": 10, "steps": 400}, "schunk_svh": {}}
+#: per category, over FUNCTIONAL's weights: more spill where the robot's fingers spread past the
+#: demonstrated contact, more surface coverage where they cover too little of it (chosen on training
+#: instances; docs/evaluation/README.md, "Weights per category"); their rows are labelled BY_CATEGORY
+FUNCTIONAL_BY_CATEGORY: dict[str, dict[str, dict[str, float]]] = {
+    "allegro": {"spray_bottle": {"spill": 20.0}, "mug": {"spill": 10.0}, "camera": {"spill": 6.0},
+                "knife": {"surface_coverage": 150.0, "spill": 1.5}, "key": {"surface_coverage": 150.0},
+                "flashlight": {"surface_coverage": 150.0}, "pen": {"surface_coverage": 150.0, "lambda7": 40.0}},
+    "schunk_svh": {}}
+BY_CATEGORY = " weights-by-category"
 TOLERANCE_MM = 6.0
 #: row name -> (planner, hand, loss terms off, refine[, config_with overrides])
 ROWS: dict[str, tuple] = {
@@ -84,6 +93,14 @@ ROWS: dict[str, tuple] = {
     "functional_unrefined_svh": ("dexfg", "schunk_svh", (), False, {"weights": FUNCTIONAL["schunk_svh"]}),
     "functional_svh": ("dexfg", "schunk_svh", (), True,
                        {"weights": FUNCTIONAL["schunk_svh"], "refine_tolerance_mm": TOLERANCE_MM}),
+    # the same with some weights chosen per category (FUNCTIONAL_BY_CATEGORY)
+    "functional_bycat_unrefined_allegro": ("dexfg", "allegro", (), False,
+                                           {"weights": FUNCTIONAL["allegro"], **FUNCTIONAL_SEARCH["allegro"],
+                                            "weights_by_category": FUNCTIONAL_BY_CATEGORY["allegro"]}),
+    "functional_bycat_allegro": ("dexfg", "allegro", (), True,
+                                 {"weights": FUNCTIONAL["allegro"], **FUNCTIONAL_SEARCH["allegro"],
+                                  "refine_tolerance_mm": TOLERANCE_MM,
+                                  "weights_by_category": FUNCTIONAL_BY_CATEGORY["allegro"]}),
 }
 #: rows that --quick leaves out unless --rows names them
 EXTRA_ROW_PREFIXES = ("ablation_", "init_", "coverage_", "spill_", "functional_")
@@ -122,18 +139,59 @@ PAPER_CONTACT = {"spray_bottle": (0.752, 0.853), "mug": (0.689, 0.765), "knife":
                  "pen": (0.764, 0.874), "key": (0.781, 0.929)}
 #: our rows of synthesised grasps set beside it: unrefined first, then the refined defaults
 CONTACT_ROWS = ["ablation_none", "coverage_unrefined_allegro", "spill_unrefined_allegro", "functional_unrefined_allegro",
+                "functional_bycat_unrefined_allegro",
                 "ablation_none_svh", "coverage_unrefined_svh", "spill_unrefined_svh", "functional_unrefined_svh",
-                "dexfg_allegro", "dexfg_svh", "spill_allegro", "functional_allegro", "functional_svh"]
+                "dexfg_allegro", "dexfg_svh", "spill_allegro", "functional_allegro", "functional_svh",
+                "functional_bycat_allegro"]
+
+
+def _row_config(row: str, category: str | None, **more):
+    """The SynthConfig of ``row``'s grasps on ``category`` (None: without any category's own weights):
+    DexFG's rows with the category's own loss weights, as `dexfg synth` (the baselines get none), and
+    the row's per-category weights over its own; ``more``: further config_with settings."""
+    from dexfg_framework.optim.losses import category_weights
+    from dexfg_framework.registry import get_registry
+    from dexfg_framework.synth.pipeline import config_with
+
+    planner, hand, off, refine, *overrides = ROWS[row]
+    extra = dict(overrides[0]) if overrides else {}
+    by_category = extra.pop("weights_by_category", {})
+    if category in by_category:
+        extra["weights"] = {**extra.get("weights", {}), **by_category[category]}
+    cat = get_registry().category(category) if category else None
+    return config_with(planner=planner, refine=refine, off=off, demo=cat.demo_for(hand) if cat else None,
+                       category_weights=category_weights(cat, planner, hand) if cat else None, **extra, **more)
+
+
+def _row_relabels(out: Path, rows: list[str]) -> dict[tuple[str, str], str]:
+    """(dataset label, category) -> row label, for the rows whose weights differ by category: their
+    datasets' labels (which name each category's weights) all become one, the row's weights without
+    the per-category ones, suffixed BY_CATEGORY, so the row is one method in the tables."""
+    from dexfg_framework.evaluate.report import method_label
+
+    relabel = {}
+    for row in rows:
+        if not (ROWS[row][4:] and ROWS[row][4].get("weights_by_category")):
+            continue
+        head, unrefined, tail = method_label({"hand": ROWS[row][1],
+                                              "config": _row_config(row, None).as_dict()}).partition(" (no refine)")
+        base = head + BY_CATEGORY + unrefined + tail
+        for manifest in sorted((out / row).glob("*/manifest.json")):
+            relabel[(method_label(json.loads(manifest.read_text())), manifest.parent.name)] = base
+    return relabel
 
 
 def _row_labels(out: Path, rows: list[str], summary: dict) -> dict[str, str]:
-    """Row name -> the method label the evaluation gives its datasets (read from a manifest)."""
+    """Row name -> the method label the evaluation gives its datasets (read from a manifest, then
+    :func:`_row_relabels`)."""
     from dexfg_framework.evaluate.report import method_label
 
+    relabel = _row_relabels(out, rows)
     labels = {}
     for row in rows:
         manifest = next(iter(sorted((out / row).glob("*/manifest.json"))), None)
         label = method_label(json.loads(manifest.read_text())) if manifest else None
+        label = relabel.get((label, manifest.parent.name), label) if manifest else None
         if label in summary["methods"]:
             labels[row] = label
     return labels
@@ -270,16 +328,12 @@ def _synth_job(job):
 
     torch.set_num_threads(1)
     from dexfg_framework.registry import get_registry
-    from dexfg_framework.optim.losses import category_weights
-    from dexfg_framework.synth.pipeline import config_with, synthesize
+    from dexfg_framework.synth.pipeline import synthesize
 
-    planner, hand, off, refine, *overrides = ROWS[row]
+    hand = ROWS[row][1]
     t0 = time.perf_counter()
     cat = get_registry().category(category)
-    # DexFG's rows with the category's own loss weights, as `dexfg synth` (the baselines get none)
-    cfg = config_with(planner=planner, grasps=grasps, refine=refine, off=off,
-                      category_weights=category_weights(cat, planner, hand), demo=cat.demo_for(hand),
-                      contact_sides=sides, **(overrides[0] if overrides else {}))
+    cfg = _row_config(row, category, grasps=grasps, contact_sides=sides)
     test = list(cat.spec.split.test)[:instances]
     try:
         ds = synthesize(hand, category, out, test, cfg)
@@ -345,6 +399,9 @@ def main(argv=None) -> int:
     folders = [folder for _, _, folder, *_ in jobs if (Path(folder) / "manifest.json").is_file()]
     t1 = time.perf_counter()
     results = evaluate_datasets(folders, cfg, args.workers)
+    relabel = _row_relabels(out, args.rows)
+    for r in results:
+        r["method"] = relabel.get((r["method"], r["category"]), r["method"])
     print(f"eval  {len(results)} grasps in {time.perf_counter() - t1:.1f} s", flush=True)
     summary = summarise(results)
     summary["eval_config"] = cfg.as_dict()

@@ -2,6 +2,7 @@
 cells where ours is worse, in each metric's own direction (higher SR, eps, precision, recall are
 better; lower rotation distance and penetration)."""
 import importlib.util
+import json
 from pathlib import Path
 
 import pytest
@@ -70,3 +71,29 @@ def test_the_contact_consistency_table_sets_each_row_beside_the_papers_synthesis
     assert set(worse) == {"ablation_none recall mug (contact table): 0.700 < 0.765",
                           "ablation_none precision pen (contact table): 0.700 < 0.764"}
     assert bench.contact_consistency_table(summary, {"init_mean_allegro": "dexfg/allegro"}) == ("", [])
+
+
+def test_a_row_with_weights_by_category_uses_each_categorys_own_and_is_one_method(bench, tmp_path):
+    """The per-category rows: a category listed in the row's ``weights_by_category`` gets its own
+    weights over the row's, the others the row's; the category's category.yaml weights stay under
+    both; and every category's dataset label maps to one row label, so the row is one method."""
+    row = "functional_bycat_unrefined_allegro"
+    by_category = bench.ROWS[row][4]["weights_by_category"]
+    assert by_category, "the row has no per-category weights"
+    listed = sorted(by_category)[0]
+    unlisted = next(c for c in bench.CATEGORIES if c not in by_category)
+    own, other = bench._row_config(row, listed).optim.weights, bench._row_config(row, unlisted).optim.weights
+    for name, weight in by_category[listed].items():
+        assert getattr(own, name) == weight != bench.FUNCTIONAL["allegro"][name]
+        assert getattr(other, name) == bench.FUNCTIONAL["allegro"][name]
+    assert bench._row_config(row, "pen").optim.weights.lambda3 == 20.0  # pen's category.yaml
+
+    for category in (listed, unlisted):
+        folder = tmp_path / row / category
+        folder.mkdir(parents=True)
+        config = bench._row_config(row, category).as_dict()
+        (folder / "manifest.json").write_text(json.dumps({"hand": "allegro", "config": config}))
+    relabel = bench._row_relabels(tmp_path, [row, "functional_unrefined_allegro"])
+    assert len(relabel) == 2 and len(set(relabel.values())) == 1
+    label = next(iter(relabel.values()))
+    assert label.endswith("spill=3 self-pen=20 seeds=10 steps=400 weights-by-category (no refine)"), label
