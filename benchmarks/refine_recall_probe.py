@@ -15,7 +15,8 @@ touches the object or its servo lags its command by ``--stall-deg`` (a finger th
 underactuated hand closes), then scored with the SR protocol as ``dexfg eval`` does.
 ``--rerefine default``: refined again as ``sim/refine.py`` does; with either, ``--tolerance-mm T``
 (the refinement's penetration tolerance) and ``--close-deg D`` (its closing step), e.g.
-``--rerefine default --tolerance-mm 6`` for the tolerance table of docs/evaluation/README.md.
+``--rerefine default --tolerance-mm 6`` for the tolerance table of docs/evaluation/README.md;
+``--reopen-untouched``: the closing step's untouched fingers sent back (RefineConfig.reopen_untouched).
 """
 import argparse
 import dataclasses
@@ -120,21 +121,24 @@ def main() -> None:
     ap.add_argument("--tolerance-mm", type=float, default=0.0,
                     help="with --rerefine: RefineConfig.penetration_tolerance, mm")
     ap.add_argument("--close-deg", type=float, default=None, help="with --rerefine: RefineConfig.close_deg")
+    ap.add_argument("--reopen-untouched", action="store_true",
+                    help="with --rerefine default: RefineConfig.reopen_untouched")
     args = ap.parse_args()
-    if not args.rerefine and (args.tolerance_mm or args.close_deg is not None):
-        ap.error("--tolerance-mm and --close-deg go with --rerefine")
+    if not args.rerefine and (args.tolerance_mm or args.close_deg is not None or args.reopen_untouched):
+        ap.error("--tolerance-mm, --close-deg and --reopen-untouched go with --rerefine")
     torch.set_num_threads(1)
     print(environment_line())
     t0 = time.perf_counter()
     if args.rerefine:
         if args.rerefine == "own":
             R.close_to_contact = own_link_closing(args.stall_deg)
-        cfg = R.RefineConfig(penetration_tolerance=args.tolerance_mm / 1000)
+        cfg = R.RefineConfig(penetration_tolerance=args.tolerance_mm / 1000, reopen_untouched=args.reopen_untouched)
         if args.close_deg is not None:
             cfg = dataclasses.replace(cfg, close_deg=args.close_deg)
         a = np.array([x for f in args.datasets for x in rerefine(f, cfg)])
         print(f"all {len(a)} grasps, closing '{args.rerefine}' (stall {args.stall_deg:g} deg, close "
-              f"{cfg.close_deg:g} deg, tolerance {args.tolerance_mm:g} mm): precision "
+              f"{cfg.close_deg:g} deg{', untouched reopened' if cfg.reopen_untouched else ''}, tolerance "
+              f"{args.tolerance_mm:g} mm): precision "
               f"{a[:, 0].mean():.3f} recall {a[:, 1].mean():.3f} SR {a[:, 2].mean():.3f} pen. depth "
               f"{a[:, 3].mean():.2f} cm self-pen. vol. {a[:, 4].mean():.2f} cm3 "
               f"({time.perf_counter() - t0:.0f} s)")

@@ -49,6 +49,9 @@ def add_parser(sub) -> None:
     s.add_argument("--refine-tolerance", type=float, default=None, metavar="MM",
                    help="hand-object penetration the refinement leaves where the optimisation put it, mm; only "
                         "deeper penetration is pushed out (default 0: all of it; the paper's refined grasps keep 9.4 mm)")
+    s.add_argument("--reopen-untouched", action="store_true", default=None,
+                   help="in the refinement's closing step, fingers whose links touch nothing go back to their "
+                        "optimised joints instead of staying closed by --close-deg")
     s.add_argument("--free-finger-weight", type=float, default=None,
                    help="the mapping's weight for fingers that do not touch the object in the demonstration, "
                         "task vectors and joint goals alike (default 0.2; 1: the paper, every finger alike)")
@@ -108,7 +111,8 @@ def cmd_synth(args) -> int:
                     seed=args.seed, off=tuple(args.off), planner=args.planner, grasps=args.grasps,
                     refine_mode=args.refine_mode, weights=weight_arguments(args.weight),
                     close_deg=args.close_deg, free_finger_weight=args.free_finger_weight,
-                    contact_sides=args.contact_sides, refine_tolerance_mm=args.refine_tolerance)
+                    contact_sides=args.contact_sides, refine_tolerance_mm=args.refine_tolerance,
+                    reopen_untouched=args.reopen_untouched)
     config_with(**settings)  # the arguments checked before anything else
     # --out first: a file, an uncreatable path, another run's dataset or a second writer is refused
     # before the registry, the hand and the category are loaded

@@ -84,6 +84,8 @@ def method_label(manifest: dict) -> str:
         tolerance = (cfg.get("refinement") or {}).get("penetration_tolerance", 0.0)
         if tolerance:
             label += f" tolerance={tolerance * 1000:g}mm"
+        if (cfg.get("refinement") or {}).get("reopen_untouched"):
+            label += " reopen-untouched"
     return label
 
 

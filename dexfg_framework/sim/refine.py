@@ -23,7 +23,10 @@ Then (``close_deg`` > 0: 30 by default; 0, ``dexfg synth --close-deg 0``, is the
 refinement) the fingers are closed onto the object: each flexion servo's command moves towards the
 ``closed`` pose, up to ``close_deg`` degrees (``close_prismatic`` metres for a prismatic joint), and
 stops as soon as a link it moves touches the object, so a finger left just short of its contact
-region reaches it.
+region reaches it. With ``reopen_untouched`` a servo that never stopped (its links touched nothing
+through the whole closing motion, or it reached its joint limit first) goes back to its command: that
+finger was not short of a contact, and closing it into free space only moves it off the optimised
+grasp (the pen's thumb tip, curled 30 degrees past the pen).
 
 The joints and palm pose it settles at are the refined grasp; the servo command that holds it is the
 optimised joints, or, after the closing step, the commands where each servo stopped (both kept in the
@@ -60,6 +63,7 @@ class RefineConfig:
     close_prismatic: float = 0.01  # m, for prismatic joints
     close_contact_steps: int = 300
     penetration_tolerance: float = 0.0  # m: hand-object penetration up to this is left (0: all pushed out)
+    reopen_untouched: bool = False  # closing servos whose links touched nothing go back to their command
 
 
 @dataclass
@@ -191,7 +195,8 @@ def close_to_contact(m, d, idx, model: HandModel, command: np.ndarray, cfg: Refi
     """The closing step: each flexion servo's (Ja,) ``command`` moved towards ``closed`` by up to
     ``cfg.close_deg`` (``close_prismatic``) over ``close_contact_steps`` steps, each stopped once a link
     it moves touches the object (read with contact margins ``margins``, default those in force);
-    returns the commands where they stopped."""
+    returns the commands where they stopped (with ``cfg.reopen_untouched``, those never stopped back
+    at ``command``)."""
     import mujoco  # lazy: MuJoCo, only when simulating
 
     step = joint_steps(model, np.radians(cfg.close_deg), cfg.close_prismatic) / cfg.close_contact_steps
@@ -205,6 +210,9 @@ def close_to_contact(m, d, idx, model: HandModel, command: np.ndarray, cfg: Refi
         target = np.where(stopped, target, np.clip(target + direction * step, model.lower, model.upper))
         d.ctrl[:] = target
         mujoco.mj_step(m, d)
+    if cfg.reopen_untouched:  # the settling steps after it carry the fingers back
+        target = np.where(stopped, target, command)
+        d.ctrl[:] = target
     return target
 
 

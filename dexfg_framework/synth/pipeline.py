@@ -87,7 +87,7 @@ HASH_NEUTRAL: dict[tuple[str, ...], object] = {
     ("optim", "weights", "coverage_margin"): 0.3, ("optim", "weights", "spill"): 0.0,
     ("optim", "weights", "spill_distance"): 0.5, ("refinement", "close_deg"): 0.0,
     ("refinement", "close_prismatic"): 0.01, ("refinement", "close_contact_steps"): 300,
-    ("refinement", "penetration_tolerance"): 0.0,
+    ("refinement", "penetration_tolerance"): 0.0, ("refinement", "reopen_untouched"): False,
     ("mapping", "free_finger_weight"): 1.0, ("demo",): None, ("contact_sides",): "both"}
 
 
@@ -460,7 +460,8 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
                 refine_mode: str | None = None, weights: dict[str, float] | None = None,
                 close_deg: float | None = None, free_finger_weight: float | None = None,
                 category_weights: dict[str, float] | None = None, demo: str | None = None,
-                contact_sides: str | None = None, refine_tolerance_mm: float | None = None) -> SynthConfig:
+                contact_sides: str | None = None, refine_tolerance_mm: float | None = None,
+                reopen_untouched: bool | None = None) -> SynthConfig:
     """A SynthConfig with CLI-style overrides (``category_weights``: a category's own loss weights,
     :func:`~dexfg_framework.optim.losses.category_weights`, applied first; ``off``: loss weights, or the paper's terms L_C, L_A,
     L_G, L_IP, L_SP, set to 0; ``weights``: loss weights by name, e.g. ``{"coverage": 30}``;
@@ -469,8 +470,8 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
     category's demonstration to use, by file name, None for the first, e.g. a category's choice for
     the hand, :meth:`~dexfg_framework.objects.category.Category.demo_for`; ``contact_sides``: which
     samples are the demonstration's contact points, :class:`SynthConfig`); ``refine_tolerance_mm``: the
-    hand-object penetration the refinement leaves, millimetres, 0 for none,
-    :class:`~dexfg_framework.sim.refine.RefineConfig`)."""
+    hand-object penetration the refinement leaves, millimetres, 0 for none; ``reopen_untouched``: the
+    closing step's untouched fingers reopened, :class:`~dexfg_framework.sim.refine.RefineConfig`)."""
     off = tuple(w for name in off for w in LOSS_GROUPS.get(name, (name,)))
     optim = base.optim
     for flag, value, least in (("--steps", steps, 0), ("--seeds", seeds, 1), ("--seed", seed, 0)):
@@ -520,6 +521,8 @@ def config_with(base: SynthConfig = SynthConfig(), steps: int | None = None, see
             raise DexfgError(f"--refine-tolerance {t}: give 0 (every penetration pushed out) to 20 mm")
         kw["refinement"] = replace(kw.get("refinement", base.refinement),
                                    penetration_tolerance=float(t) / 1000)
+    if reopen_untouched is not None:
+        kw["refinement"] = replace(kw.get("refinement", base.refinement), reopen_untouched=bool(reopen_untouched))
     if free_finger_weight is not None:
         if not (0 <= free_finger_weight <= 1):
             raise DexfgError(f"--free-finger-weight {free_finger_weight}: give 0 to 1 (1: every finger alike)")

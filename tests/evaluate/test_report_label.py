@@ -49,6 +49,8 @@ def test_method_label_names_the_self_penetration_weight_and_the_refinements_tole
     tolerant = {"close_deg": 30.0, "penetration_tolerance": 0.003}
     assert _label("allegro", refinement=tolerant) == "dexfg/allegro tolerance=3mm"
     assert _label("allegro", refinement={**tolerant, "penetration_tolerance": 0.0}) == "dexfg/allegro"
+    assert _label("allegro", refinement={**tolerant, "reopen_untouched": True}) == (
+        "dexfg/allegro tolerance=3mm reopen-untouched")
 
 
 def test_method_label_names_a_wider_search():

@@ -219,6 +219,36 @@ def test_the_closing_step_closes_flexion_servos_only_and_stops_them_at_contact(m
     assert not torch.allclose(q_cmd, q0.double(), atol=1e-6)
 
 
+def test_reopen_untouched_sends_back_only_the_servos_whose_fingers_touched_nothing(mug_synth):
+    """With ``reopen_untouched`` the closing step is the same until its end; then a servo that never
+    stopped (its 30 degrees or its joint limit reached without a touch) goes back to its command and
+    one stopped at a contact keeps the command it stopped at; off, the config hash is unchanged."""
+    from dataclasses import replace
+
+    from dexfg_framework.optim.target import make_target
+    from dexfg_framework.sim.refine import RefineConfig, closing_direction, refine_grasp
+    from dexfg_framework.synth.pipeline import SynthConfig, config_with
+
+    model = mug_synth.model
+    q0, _ = mug_synth.initial_grasp()
+    tgt = make_target(mug_synth.maps, mug_synth.demo.object, mug_synth.finger_map)
+    W = mug_synth.demo.wrist.clone()
+    W[0, :3, 3] += torch.as_tensor(0.01 * W[0, :3, 2].numpy())  # backed 1 cm off the mug
+    closed = refine_grasp(model, tgt.obj, q0, W)
+    reopened = refine_grasp(model, tgt.obj, q0, W, replace(RefineConfig(), reopen_untouched=True))
+    c, r, q = closed.command[0].numpy(), reopened.command[0].numpy(), q0.double()[0].numpy()
+    direction = closing_direction(model)
+    at_limit = np.isclose(c, np.where(direction > 0, model.upper, model.lower))
+    untouched = (direction != 0) & (np.isclose(np.abs(c - q), np.radians(30), atol=1e-6) | at_limit)
+    assert untouched.any() and ((direction != 0) & ~untouched).any()
+    assert np.allclose(r[untouched], q[untouched]) and np.allclose(r[~untouched], c[~untouched])
+    # the fingers went back (those the closing step moved, not held at a joint limit from the start)
+    free = untouched & ~np.isclose(np.clip(q, model.lower, model.upper), c)
+    assert np.abs(reopened.q[0].numpy() - q)[free].sum() < 0.5 * np.abs(closed.q[0].numpy() - q)[free].sum()
+    assert config_with(reopen_untouched=False).hash() == SynthConfig().hash()
+    assert config_with(reopen_untouched=True).refinement.reopen_untouched
+
+
 def _records(folder):
     out = {}
     for shard in sorted((folder / "shards").glob("*.jsonl")):
