@@ -55,6 +55,10 @@ FUNCTIONAL_BY_CATEGORY: dict[str, dict[str, dict[str, float]]] = {
                 "flashlight": {"surface_coverage": 150.0}, "pen": {"surface_coverage": 150.0, "lambda7": 40.0}},
     "schunk_svh": {}}
 BY_CATEGORY = " weights-by-category"
+#: their refinement, chosen on the same training grasps refined again (docs/evaluation/README.md,
+#: "Weights per category"): the fingers' contacts with each other resolved, hand-object penetration up
+#: to 20 mm (MuJoCo's, on the object's convex pieces) left, no closing step
+FUNCTIONAL_BY_CATEGORY_REFINE = {"refine_tolerance_mm": 20.0, "close_deg": 0.0}
 TOLERANCE_MM = 6.0
 #: row name -> (planner, hand, loss terms off, refine[, config_with overrides])
 ROWS: dict[str, tuple] = {
@@ -99,7 +103,7 @@ ROWS: dict[str, tuple] = {
                                             "weights_by_category": FUNCTIONAL_BY_CATEGORY["allegro"]}),
     "functional_bycat_allegro": ("dexfg", "allegro", (), True,
                                  {"weights": FUNCTIONAL["allegro"], **FUNCTIONAL_SEARCH["allegro"],
-                                  "refine_tolerance_mm": TOLERANCE_MM,
+                                  **FUNCTIONAL_BY_CATEGORY_REFINE,
                                   "weights_by_category": FUNCTIONAL_BY_CATEGORY["allegro"]}),
 }
 #: rows that --quick leaves out unless --rows names them
