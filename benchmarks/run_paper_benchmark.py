@@ -185,12 +185,12 @@ def _row_relabels(out: Path, rows: list[str]) -> dict[tuple[str, str], str]:
     return relabel
 
 
-def _row_labels(out: Path, rows: list[str], summary: dict) -> dict[str, str]:
+def _row_labels(out: Path, rows: list[str], summary: dict,
+                relabel: dict[tuple[str, str], str]) -> dict[str, str]:
     """Row name -> the method label the evaluation gives its datasets (read from a manifest, then
-    :func:`_row_relabels`)."""
+    ``relabel``, :func:`_row_relabels`' map)."""
     from dexfg_framework.evaluate.report import method_label
 
-    relabel = _row_relabels(out, rows)
     labels = {}
     for row in rows:
         manifest = next(iter(sorted((out / row).glob("*/manifest.json"))), None)
@@ -432,7 +432,7 @@ def main(argv=None) -> int:
                  f"{made}"
                  f"{os.cpu_count()} CPU cores, {(time.perf_counter() - t0) / 60:.1f} min"
                  f"{' (--quick: one test instance per category)' if args.quick else ''}. Object masses: {masses}.\n\n" + "\n".join(lines) + "\n")
-        labels = _row_labels(out, args.rows, summary)
+        labels = _row_labels(out, args.rows, summary, relabel)
         side, worse = (paper_side_by_side(summary, labels)  # rows the paper has (not only the extra rows)
                        if any(r in labels for r in (*PAPER_SR, *PAPER_VI)) else ("", []))
         contact, worse_contact = contact_consistency_table(summary, labels)

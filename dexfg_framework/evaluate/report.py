@@ -78,13 +78,14 @@ def method_label(manifest: dict) -> str:
     if not cfg.get("refine", True):
         label += " (no refine)"
     else:  # a dataset made before the closing step existed had none
-        close = (cfg.get("refinement") or {}).get("close_deg", 0.0)
+        refinement = cfg.get("refinement") or {}
+        close = refinement.get("close_deg", 0.0)
         if close != RefineConfig().close_deg:
             label += f" close={close:g}deg" if close else " no-close"
-        tolerance = (cfg.get("refinement") or {}).get("penetration_tolerance", 0.0)
+        tolerance = refinement.get("penetration_tolerance", 0.0)
         if tolerance:
             label += f" tolerance={tolerance * 1000:g}mm"
-        if (cfg.get("refinement") or {}).get("reopen_untouched"):
+        if refinement.get("reopen_untouched"):
             label += " reopen-untouched"
     return label
 
